@@ -1,0 +1,92 @@
+cmake_minimum_required(VERSION 3.25)
+project(artiplan VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Embedded classical planner with a PDDL front end, for articulated-object manipulation")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+option(ARTIPLAN_BUILD_TESTS "Build the unit tests" ON)
+option(ARTIPLAN_BUILD_TOOLS "Build plan-solve and the benchmark tools" ON)
+option(ARTIPLAN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(ARTIPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ARTIPLAN_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+# Optional robot-side modules: ON by default when their packages are found.
+find_package(OpenCV 4 QUIET COMPONENTS core imgproc imgcodecs calib3d)
+find_package(apriltag 3.3 QUIET)
+find_package(Eigen3 3.4 QUIET NO_MODULE)
+find_package(urdfdom QUIET) # urdfdom ships no version file: never pass a version
+find_package(nlohmann_json 3 QUIET)
+set(_have_perception OFF)
+if(OpenCV_FOUND AND apriltag_FOUND AND nlohmann_json_FOUND)
+  set(_have_perception ON)
+endif()
+set(_have_robot OFF)
+if(Eigen3_FOUND AND urdfdom_FOUND AND nlohmann_json_FOUND)
+  set(_have_robot ON)
+endif()
+option(ARTIPLAN_WITH_PERCEPTION "Build artiplan::perception (OpenCV + AprilTag)" ${_have_perception})
+option(ARTIPLAN_WITH_ROBOT "Build artiplan::robot (Eigen + urdfdom)" ${_have_robot})
+
+set(ARTIPLAN_WARNINGS -Wall -Wextra -Wpedantic)
+if(ARTIPLAN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(cmake/ArtiplanModule.cmake)
+
+# ---- the planner core: standard library only ---------------------------------------------------
+artiplan_module(core DIRS pddl task search plan)
+
+# ---- articulated objects: core only ------------------------------------------------------------
+artiplan_module(articulated DIRS articulated DEPENDS artiplan::core)
+
+if(ARTIPLAN_WITH_PERCEPTION)
+  artiplan_module(perception DIRS perception
+                  DEPENDS artiplan::articulated apriltag::apriltag ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
+endif()
+if(ARTIPLAN_WITH_ROBOT)
+  artiplan_module(robot DIRS robot
+                  DEPENDS artiplan::articulated Eigen3::Eigen urdfdom::urdfdom_model nlohmann_json::nlohmann_json)
+endif()
+if(ARTIPLAN_WITH_PERCEPTION AND ARTIPLAN_WITH_ROBOT)
+  artiplan_module(pipeline DIRS pipeline DEPENDS artiplan::perception artiplan::robot)
+  set(ARTIPLAN_HAVE_PIPELINE ON)
+endif()
+
+if(ARTIPLAN_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
+
+if(ARTIPLAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(ARTIPLAN_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
+
+# ---- installation and the find_package(artiplan) package --------------------------------------
+install(DIRECTORY include/artiplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY domains/ DESTINATION ${CMAKE_INSTALL_DATADIR}/artiplan/domains)
+install(EXPORT artiplanTargets NAMESPACE artiplan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/artiplan)
+configure_package_config_file(cmake/artiplanConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/artiplanConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/artiplan)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/artiplanConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/artiplanConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/artiplanConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/artiplan)
+
+message(STATUS "artiplan ${PROJECT_VERSION}: perception=${ARTIPLAN_WITH_PERCEPTION} robot=${ARTIPLAN_WITH_ROBOT} "
+               "sanitize=${ARTIPLAN_SANITIZE}")

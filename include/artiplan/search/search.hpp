@@ -1,0 +1,90 @@
+#pragma once
+// The search front door: solve a grounded Task with a named engine, under limits, with an observer.
+// (Interface agreed between modules; the search module may add to it but not change what is here.)
+
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "artiplan/task/task.hpp"
+
+namespace artiplan::search {
+
+enum class Status { solved, unsolvable, time_limit, memory_limit, unsupported };
+const char* to_string(Status status);
+
+/// Read access to a state during search, for embedding programs' pruning tests.
+class StateView {
+ public:
+  virtual ~StateView() = default;
+  [[nodiscard]] virtual bool holds(task::FactId fact) const = 0;
+  [[nodiscard]] virtual std::uint32_t value(task::VariableId variable) const = 0;
+};
+
+/// Returns false to prune a state (e.g. a configuration that is not collision-free). Called by every engine on
+/// every generated state before it is kept; the initial state is checked too.
+using StatePruner = std::function<bool(const StateView&)>;
+
+struct Statistics {
+  std::uint64_t expanded = 0;
+  std::uint64_t generated = 0;
+  std::uint64_t evaluated = 0;
+  std::uint64_t pruned = 0;
+  double search_seconds = 0;
+  double total_seconds = 0;
+  std::size_t peak_memory_bytes = 0;
+};
+
+/// Progress reports; the search loop itself prints nothing.
+class Observer {
+ public:
+  virtual ~Observer() = default;
+  virtual void on_progress(const Statistics& /*statistics*/) {}
+  /// A plan was found (in anytime mode: each better plan).
+  virtual void on_plan(const std::vector<task::OperatorId>& /*plan*/, std::int64_t /*cost*/) {}
+  virtual void on_message(const std::string& /*text*/) {}
+};
+
+struct Limits {
+  double time_seconds = std::numeric_limits<double>::infinity();
+  std::size_t memory_mib = 0;  ///< 0: no limit
+};
+
+struct SearchOptions {
+  std::string engine = "auto";  ///< see engine_names()
+  Limits limits;
+  int width = 2;                ///< k of IW(k) / SIW(k) (bound for the width engines)
+  std::string heuristic;        ///< "ff", "add", "max", "lmcut", ...; empty: the engine's default
+  double weight = 1.0;          ///< weighted A*
+  bool anytime = false;         ///< keep improving plan cost until the time limit
+  Observer* observer = nullptr; ///< not owned; may be null
+  StatePruner pruner;           ///< may be empty
+};
+
+struct SearchResult {
+  Status status = Status::unsupported;
+  std::vector<task::OperatorId> plan;  ///< operator ids, in order
+  std::int64_t cost = 0;
+  Statistics statistics;
+  std::string engine;   ///< the engine that produced the result (for auto: the one that solved)
+  std::string message;  ///< why, for anything but solved
+};
+
+/// Solves a task. Never throws for search outcomes; an unknown engine name or an engine that cannot handle the
+/// task yields Status::unsupported with a message naming what is missing and which engine can.
+SearchResult solve(const task::Task& task, const SearchOptions& options);
+
+/// Names of the engines that `SearchOptions::engine` accepts, with a one-line description each.
+struct EngineInfo {
+  std::string name;
+  std::string description;
+  bool conditional_effects = false;
+  bool axioms = false;
+  bool action_costs = false;
+  bool optimal = false;
+};
+std::vector<EngineInfo> engines();
+
+}  // namespace artiplan::search

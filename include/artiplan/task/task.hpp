@@ -1,0 +1,192 @@
+#pragma once
+// The grounded planning task: the read-only interface between grounding and search.
+//
+// Facts and operators have dense integer ids. Each fact belongs to exactly one finite-domain variable
+// (a mutex group: at most one of its facts holds in any reachable state); a fact in no group forms a
+// binary variable of its own. Storage is flat (one array per kind of id list) so that a task with
+// millions of conditional effects stays compact and cheap to walk; accessors hand out spans.
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace artiplan::task {
+
+using FactId = std::uint32_t;
+using OperatorId = std::uint32_t;
+using EffectId = std::uint32_t;
+using VariableId = std::uint32_t;
+using AxiomId = std::uint32_t;
+
+/// A fact that must hold (positive) or must not hold (negative).
+struct Literal {
+  FactId fact = 0;
+  bool positive = true;
+  friend bool operator==(const Literal&, const Literal&) = default;
+};
+
+/// A finite-domain variable: value i means facts[i] holds (and no other fact of the group). When
+/// `has_none_value`, the extra value facts.size() means that none of the group's facts holds.
+struct Variable {
+  std::string name;
+  std::vector<FactId> facts;
+  bool has_none_value = true;
+  bool derived = false;  ///< values computed by axioms, never set by operators
+
+  [[nodiscard]] std::uint32_t domain_size() const {
+    return static_cast<std::uint32_t>(facts.size()) + (has_none_value ? 1U : 0U);
+  }
+  [[nodiscard]] std::uint32_t none_value() const { return static_cast<std::uint32_t>(facts.size()); }
+};
+
+struct FactInfo {
+  std::string name;  ///< printable, e.g. "(angle-joint d90 j1)"
+  VariableId variable = 0;
+  std::uint32_t value = 0;  ///< index in the variable's fact list
+  bool derived = false;
+};
+
+/// A conditional effect: when every condition literal holds in the state *before* the operator, its adds
+/// and deletes take effect (deletes first, then adds: an atom both added and deleted stays true).
+struct ConditionalEffectView {
+  std::span<const Literal> condition;
+  std::span<const FactId> add;
+  std::span<const FactId> del;
+  OperatorId owner = 0;
+};
+
+struct OperatorView {
+  std::string_view name;                ///< the action's name
+  std::span<const std::string> arguments;  ///< the objects it was grounded with
+  std::span<const Literal> precondition;
+  std::span<const FactId> add;           ///< unconditional adds
+  std::span<const FactId> del;           ///< unconditional deletes
+  EffectId first_effect = 0;             ///< conditional effects are first_effect .. first_effect+num_effects-1
+  std::uint32_t num_effects = 0;
+  std::int64_t cost = 1;
+};
+
+/// A ground axiom `head <- body`. Axioms are stratified: every layer is evaluated to a fixpoint before the
+/// next, and a negative body literal over a derived fact only refers to a lower layer.
+struct AxiomView {
+  std::span<const Literal> body;
+  FactId head = 0;
+  std::uint32_t layer = 0;
+};
+
+class TaskBuilder;
+
+class Task {
+ public:
+  // --- sizes
+  [[nodiscard]] std::size_t num_facts() const { return facts_.size(); }
+  [[nodiscard]] std::size_t num_variables() const { return variables_.size(); }
+  [[nodiscard]] std::size_t num_operators() const { return operators_.size(); }
+  [[nodiscard]] std::size_t num_conditional_effects() const { return effects_.size(); }
+  [[nodiscard]] std::size_t num_axioms() const { return axioms_.size(); }
+  [[nodiscard]] std::uint32_t num_axiom_layers() const { return num_axiom_layers_; }
+
+  // --- facts and variables
+  [[nodiscard]] const FactInfo& fact(FactId id) const { return facts_[id]; }
+  [[nodiscard]] const Variable& variable(VariableId id) const { return variables_[id]; }
+  [[nodiscard]] std::span<const Variable> variables() const { return variables_; }
+
+  // --- operators, effects, axioms
+  [[nodiscard]] OperatorView op(OperatorId id) const;
+  [[nodiscard]] ConditionalEffectView effect(EffectId id) const;
+  [[nodiscard]] AxiomView axiom(AxiomId id) const;
+  /// "(name arg1 arg2 ...)", the IPC plan format of one step.
+  [[nodiscard]] std::string operator_label(OperatorId id) const;
+
+  // --- initial state and goal
+  [[nodiscard]] std::span<const FactId> initial_facts() const { return initial_; }  ///< non-derived facts true initially
+  [[nodiscard]] std::span<const Literal> goal() const { return goal_; }
+
+  // --- what the task uses (engines check these against what they support)
+  [[nodiscard]] bool has_conditional_effects() const { return !effects_.empty(); }
+  [[nodiscard]] bool has_axioms() const { return !axioms_.empty(); }
+  [[nodiscard]] bool has_action_costs() const { return has_action_costs_; }  ///< a metric over total-cost
+  [[nodiscard]] bool has_negative_conditions() const { return has_negative_conditions_; }
+
+  /// Name of the domain and problem it came from (for messages).
+  [[nodiscard]] const std::string& domain_name() const { return domain_name_; }
+  [[nodiscard]] const std::string& problem_name() const { return problem_name_; }
+
+ private:
+  friend class TaskBuilder;
+  struct OperatorRecord {
+    std::uint32_t name;  // index into names_
+    std::uint32_t args_begin, args_end;
+    std::uint32_t pre_begin, pre_end;
+    std::uint32_t add_begin, add_end;
+    std::uint32_t del_begin, del_end;
+    EffectId first_effect;
+    std::uint32_t num_effects;
+    std::int64_t cost;
+  };
+  struct EffectRecord {
+    std::uint32_t cond_begin, cond_end;
+    std::uint32_t add_begin, add_end;
+    std::uint32_t del_begin, del_end;
+    OperatorId owner;
+  };
+  struct AxiomRecord {
+    std::uint32_t body_begin, body_end;
+    FactId head;
+    std::uint32_t layer;
+  };
+
+  std::vector<FactInfo> facts_;
+  std::vector<Variable> variables_;
+  std::vector<std::string> names_;      // action names, de-duplicated
+  std::vector<std::string> arguments_;  // operator arguments, flat
+  std::vector<Literal> literals_;       // preconditions, effect conditions, axiom bodies, flat
+  std::vector<FactId> fact_lists_;      // adds and deletes, flat
+  std::vector<OperatorRecord> operators_;
+  std::vector<EffectRecord> effects_;
+  std::vector<AxiomRecord> axioms_;
+  std::vector<FactId> initial_;
+  std::vector<Literal> goal_;
+  std::uint32_t num_axiom_layers_ = 0;
+  bool has_action_costs_ = false;
+  bool has_negative_conditions_ = false;
+  std::string domain_name_;
+  std::string problem_name_;
+};
+
+/// Builds a Task: add facts, group them into variables, then add operators (with their conditional effects),
+/// axioms, the initial state and the goal. `finish()` checks ids and fills the fact→variable map; a fact that
+/// was not put in any variable becomes a binary variable of its own.
+class TaskBuilder {
+ public:
+  FactId add_fact(std::string name, bool derived = false);
+  /// Declares a mutex group as a variable; each fact may be in at most one variable.
+  VariableId add_variable(std::string name, std::vector<FactId> facts, bool has_none_value);
+
+  OperatorId begin_operator(std::string_view name, std::vector<std::string> arguments, std::int64_t cost);
+  void add_precondition(Literal literal);
+  void add_effect(FactId fact, bool is_add);
+  /// A conditional effect of the operator begun last.
+  void add_conditional_effect(std::span<const Literal> condition, std::span<const FactId> add,
+                              std::span<const FactId> del);
+
+  void add_axiom(FactId head, std::span<const Literal> body, std::uint32_t layer);
+  void set_initial(std::vector<FactId> true_facts);
+  void set_goal(std::vector<Literal> goal);
+  void set_action_costs(bool uses_costs);
+  void set_names(std::string domain, std::string problem);
+
+  [[nodiscard]] std::size_t num_facts() const { return task_.facts_.size(); }
+  [[nodiscard]] const std::string& fact_name(FactId id) const { return task_.facts_[id].name; }
+
+  /// Throws std::logic_error on an inconsistent task (ids out of range, a fact in two variables...).
+  Task finish();
+
+ private:
+  Task task_;
+  std::vector<std::string_view> name_index_;  // for de-duplicating action names (linear; few names)
+  bool open_operator_ = false;
+};
+
+}  // namespace artiplan::task

@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.25)
+project(artiplan_consumer CXX)
+find_package(artiplan 0.1 REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE artiplan::core)

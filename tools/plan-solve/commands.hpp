@@ -1,0 +1,13 @@
+#pragma once
+// One registration function per subcommand file (cmd_*.cpp).
+#include "common.hpp"
+
+namespace artiplan::cli {
+Command ground_command();
+Command solve_command();
+Command validate_command();
+Command generate_command();
+std::vector<Command> perception_commands();  // render, perceive
+Command targets_command();
+Command run_command();
+}  // namespace artiplan::cli

@@ -1,0 +1,41 @@
+#include "common.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace artiplan::cli {
+
+std::string domains_directory() {
+  namespace fs = std::filesystem;
+  if (const char* env = std::getenv("ARTIPLAN_DOMAINS"); env != nullptr && fs::is_directory(env)) return env;
+  if (fs::is_directory(ARTIPLAN_SOURCE_DOMAINS)) return ARTIPLAN_SOURCE_DOMAINS;
+  return ARTIPLAN_INSTALLED_DOMAINS;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path + ": " + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void write_file(const std::string& path, const std::string& text) {
+  const std::string temporary = path + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+    out << text;
+    if (!out.flush()) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+  }
+  std::error_code error;
+  std::filesystem::rename(temporary, path, error);
+  if (error) throw std::runtime_error("cannot write " + path + ": " + error.message());
+}
+
+}  // namespace artiplan::cli
