@@ -1,0 +1,35 @@
+#pragma once
+// Heuristics over a grounded Task. (Interface agreed between the search engines and the heuristics.)
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "artiplan/task/task.hpp"
+
+namespace artiplan::search {
+
+class Heuristic {
+ public:
+  static constexpr std::int64_t dead_end = std::numeric_limits<std::int64_t>::max();
+  virtual ~Heuristic() = default;
+  /// Estimates the cost to the goal from the state in which exactly `true_facts` hold (derived facts included).
+  /// Returns dead_end when the goal is unreachable even in the relaxation.
+  virtual std::int64_t evaluate(std::span<const task::FactId> true_facts) = 0;
+  /// Operators the last evaluate() marks as preferred (helpful actions); empty if the heuristic has none.
+  [[nodiscard]] virtual std::span<const task::OperatorId> preferred_operators() const { return {}; }
+  /// Whether the estimate never exceeds the true cost (for A*).
+  [[nodiscard]] virtual bool admissible() const = 0;
+  /// The fact ids in the last relaxed plan's supporting set, or nothing (for BFWS novelty partitions).
+  [[nodiscard]] virtual std::span<const task::FactId> relaxed_plan_facts() const { return {}; }
+};
+
+/// "ff", "add", "max", "lmcut", "goalcount", "blind". Costs: `unit_costs` treats every operator as cost 1
+/// (for plan-length search), otherwise operator costs are used. Returns nullptr for an unknown name.
+std::unique_ptr<Heuristic> make_heuristic(const std::string& name, const task::Task& task, bool unit_costs = false);
+std::vector<std::string> heuristic_names();
+
+}  // namespace artiplan::search
