@@ -25,7 +25,7 @@ find_package(OpenCV 4 QUIET COMPONENTS core imgproc imgcodecs calib3d)
 find_package(apriltag 3.3 QUIET)
 find_package(Eigen3 3.4 QUIET NO_MODULE)
 find_package(urdfdom QUIET) # urdfdom ships no version file: never pass a version
-find_package(nlohmann_json 3 QUIET)
+find_package(nlohmann_json 3 REQUIRED)
 set(_have_perception OFF)
 if(OpenCV_FOUND AND apriltag_FOUND AND nlohmann_json_FOUND)
   set(_have_perception ON)
@@ -50,6 +50,8 @@ artiplan_module(core DIRS pddl task search plan)
 
 # ---- articulated objects: core only ------------------------------------------------------------
 artiplan_module(articulated DIRS articulated DEPENDS artiplan::core)
+# JSON is read inside the module only (header-only library; nothing of it in our headers).
+target_link_libraries(artiplan_articulated PRIVATE nlohmann_json::nlohmann_json)
 
 if(ARTIPLAN_WITH_PERCEPTION)
   artiplan_module(perception DIRS perception

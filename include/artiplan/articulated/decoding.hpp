@@ -1,0 +1,45 @@
+#pragma once
+// Reading articulated-object problems and plans back into physical terms.
+// (Interface agreed between modules; the articulated module may add to it but not change what is here.)
+
+#include <string>
+#include <vector>
+
+#include "artiplan/articulated/encoding.hpp"
+#include "artiplan/articulated/object.hpp"
+#include "artiplan/pddl/ast.hpp"
+
+namespace artiplan::articulated {
+
+struct DecodedProblem {
+  Model model = Model::basic;
+  int granularity_deg = 90;
+  std::size_t joints = 0;
+  std::vector<double> initial_absolute;  ///< degrees, l1..ln
+  std::vector<double> goal_absolute;     ///< degrees, l1..ln (a joint the goal leaves free keeps its initial value)
+};
+
+/// Recognises an articulated-object problem of either model; throws std::invalid_argument saying why not.
+DecodedProblem decode_problem(const pddl::Domain& domain, const pddl::Problem& problem);
+
+/// One plan step as written in a plan file: `(name arg1 arg2 ...)`.
+struct ActionCall {
+  std::string name;
+  std::vector<std::string> arguments;
+};
+
+struct DecodedStep {
+  ActionCall action;
+  Rotation rotation;                    ///< the physical rotation the step performs
+  std::vector<double> absolute_after;   ///< orientations of l1..ln after the step
+};
+
+/// The physical rotations of a plan; throws std::invalid_argument naming the step that is not a rotation.
+std::vector<DecodedStep> decode_plan(const DecodedProblem& problem, const std::vector<ActionCall>& plan);
+
+/// The minimum number of δ-rotations between two configurations: per joint, the shorter way round on the
+/// relative angle.
+std::size_t optimal_plan_length(const std::vector<double>& initial_absolute, const std::vector<double>& goal_absolute,
+                                int granularity_deg);
+
+}  // namespace artiplan::articulated
