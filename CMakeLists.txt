@@ -51,7 +51,9 @@ artiplan_module(core DIRS pddl task search plan)
 # ---- articulated objects: core only ------------------------------------------------------------
 artiplan_module(articulated DIRS articulated DEPENDS artiplan::core)
 # JSON is read inside the module only (header-only library; nothing of it in our headers).
-target_link_libraries(artiplan_articulated PRIVATE nlohmann_json::nlohmann_json)
+if(TARGET artiplan_articulated)
+  target_link_libraries(artiplan_articulated PRIVATE nlohmann_json::nlohmann_json)
+endif()
 
 if(ARTIPLAN_WITH_PERCEPTION)
   artiplan_module(perception DIRS perception
@@ -63,7 +65,9 @@ if(ARTIPLAN_WITH_ROBOT)
 endif()
 if(ARTIPLAN_WITH_PERCEPTION AND ARTIPLAN_WITH_ROBOT)
   artiplan_module(pipeline DIRS pipeline DEPENDS artiplan::perception artiplan::robot)
-  set(ARTIPLAN_HAVE_PIPELINE ON)
+  if(TARGET artiplan_pipeline)
+    set(ARTIPLAN_HAVE_PIPELINE ON)
+  endif()
 endif()
 
 if(ARTIPLAN_BUILD_TOOLS)
