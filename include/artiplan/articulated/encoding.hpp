@@ -28,4 +28,12 @@ std::string encode_problem(Model model, const ProblemSpec& spec);
 /// Path of the bundled domain file of `model`, relative to the domains/ directory.
 std::string domain_path(Model model);
 
+// ---- additions by the articulated module -------------------------------------------------------
+
+/// Name of the angle object for `degrees` in generated problems: "d0", "d90", ...
+std::string angle_object_name(int degrees);
+
+/// 360/δ; throws std::invalid_argument unless `granularity_deg` divides 360 and is below 360.
+int steps_per_turn(int granularity_deg);
+
 }  // namespace artiplan::articulated

@@ -1,0 +1,48 @@
+#include "artiplan/articulated/generator.hpp"
+
+namespace artiplan::articulated {
+
+namespace {
+std::uint64_t splitmix64(std::uint64_t& x) {
+  std::uint64_t z = (x += 0x9e3779b97f4a7c15ULL);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+}  // namespace
+
+Random::Random(std::uint64_t seed) {
+  for (std::uint64_t& word : state_) word = splitmix64(seed);
+}
+
+std::uint64_t Random::next() {
+  const std::uint64_t result = rotl(state_[1] * 5, 7) * 9;
+  const std::uint64_t t = state_[1] << 17;
+  state_[2] ^= state_[0];
+  state_[3] ^= state_[1];
+  state_[1] ^= state_[2];
+  state_[0] ^= state_[3];
+  state_[2] ^= t;
+  state_[3] = rotl(state_[3], 45);
+  return result;
+}
+
+std::uint64_t Random::below(std::uint64_t bound) {
+  // Rejects the top partial block of 2^64 so that every residue is equally likely.
+  const std::uint64_t limit = -bound % bound;  // == 2^64 mod bound
+  for (;;) {
+    const std::uint64_t r = next();
+    if (r >= limit) return r % bound;
+  }
+}
+
+double Random::unit() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+
+double Random::normal() {
+  double sum = 0;
+  for (int i = 0; i < 12; ++i) sum += unit();
+  return sum - 6.0;
+}
+
+}  // namespace artiplan::articulated
