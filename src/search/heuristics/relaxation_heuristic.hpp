@@ -1,0 +1,29 @@
+#pragma once
+// Common state of the heuristics computed on the delete relaxation: the relaxed task, one exploration and the
+// scratch needed to turn a state into the propositions that hold in it, all sized at construction.
+
+#include <vector>
+
+#include "artiplan/search/heuristic.hpp"
+#include "search/heuristics/relaxed_exploration.hpp"
+#include "search/heuristics/relaxed_task.hpp"
+
+namespace artiplan::search::heuristics {
+
+class RelaxationHeuristic : public Heuristic {
+ protected:
+  RelaxationHeuristic(const task::Task& task, bool unit_costs)
+      : relaxed_(task, unit_costs), exploration_(relaxed_), fact_marks_(relaxed_.num_facts()) {
+    holding_.reserve(relaxed_.num_props());
+  }
+
+  /// Fills holding_ with the propositions true in the state.
+  void load_state(std::span<const task::FactId> true_facts) { relaxed_.holding_props(true_facts, fact_marks_, holding_); }
+
+  RelaxedTask relaxed_;
+  RelaxedExploration exploration_;
+  std::vector<std::uint8_t> fact_marks_;
+  std::vector<PropId> holding_;
+};
+
+}  // namespace artiplan::search::heuristics
