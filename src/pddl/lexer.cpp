@@ -1,0 +1,109 @@
+// A hand-written lexer: linear in the input, no regex, no allocation per token.
+#include "lexer.hpp"
+
+#include <limits>
+
+namespace artiplan::pddl::detail {
+namespace {
+
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
+bool ends_name(char c) { return is_space(c) || c == '(' || c == ')' || c == ';'; }
+
+Location location_of(const std::shared_ptr<const SourceFile>& file, const Token& token) {
+  return Location{file, token.line, token.column};
+}
+
+}  // namespace
+
+LexedText lex(const std::shared_ptr<const SourceFile>& file, Diagnostics& diagnostics) {
+  LexedText out;
+  const std::string& text = file->text;
+  if (text.size() >= std::numeric_limits<std::uint32_t>::max()) {
+    diagnostics.error(Location{file, 0, 0}, "input file is too large (4 GiB or more)");
+    out.tokens.push_back(Token{});
+    out.balanced = false;
+    return out;
+  }
+  out.lowered = text;
+  for (char& c : out.lowered) {
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  }
+  out.tokens.reserve(text.size() / 4 + 1);
+
+  std::vector<std::uint32_t> open_stack;  // indices of '(' tokens still waiting for their ')'
+  std::uint32_t line = 1;
+  std::size_t line_start = 0;
+  std::vector<std::uint32_t> stray_closes;
+  const std::size_t size = text.size();
+  std::size_t i = 0;
+  while (i < size) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      line_start = ++i;
+      continue;
+    }
+    if (is_space(c)) {
+      ++i;
+      continue;
+    }
+    if (c == ';') {  // comment to the end of the line
+      while (i < size && text[i] != '\n') ++i;
+      continue;
+    }
+    Token token;
+    token.offset = static_cast<std::uint32_t>(i);
+    token.line = line;
+    token.column = static_cast<std::uint32_t>(i - line_start + 1);
+    const auto index = static_cast<std::uint32_t>(out.tokens.size());
+    if (c == '(') {
+      token.kind = TokenKind::open;
+      token.length = 1;
+      open_stack.push_back(index);
+      ++i;
+    } else if (c == ')') {
+      token.kind = TokenKind::close;
+      token.length = 1;
+      if (open_stack.empty()) {
+        stray_closes.push_back(index);
+      } else {
+        token.match = open_stack.back();
+        out.tokens[open_stack.back()].match = index;
+        open_stack.pop_back();
+      }
+      ++i;
+    } else {
+      token.kind = TokenKind::name;
+      std::size_t end = i + 1;
+      while (end < size && !ends_name(text[end])) ++end;
+      token.length = static_cast<std::uint32_t>(end - i);
+      i = end;
+    }
+    out.tokens.push_back(token);
+  }
+  Token end_token;
+  end_token.kind = TokenKind::end;
+  end_token.offset = static_cast<std::uint32_t>(size);
+  end_token.line = line;
+  end_token.column = static_cast<std::uint32_t>(size - line_start + 1);
+  const auto end_index = static_cast<std::uint32_t>(out.tokens.size());
+  end_token.match = end_index;
+  out.tokens.push_back(end_token);
+
+  for (std::uint32_t stray : stray_closes) {
+    out.tokens[stray].match = end_index;
+    diagnostics.error(location_of(file, out.tokens[stray]), "unbalanced parentheses: ')' without a matching '('");
+  }
+  if (!open_stack.empty()) {
+    // The innermost unclosed list is where the reader most likely forgot a ')'.
+    const Token& innermost = out.tokens[open_stack.back()];
+    diagnostics.error(location_of(file, innermost),
+                      "unbalanced parentheses: '(' is never closed (" + std::to_string(open_stack.size()) +
+                          (open_stack.size() == 1 ? " list" : " lists") + " open at the end of the file)");
+    for (std::uint32_t open : open_stack) out.tokens[open].match = end_index;
+  }
+  out.balanced = stray_closes.empty() && open_stack.empty();
+  return out;
+}
+
+}  // namespace artiplan::pddl::detail
