@@ -32,6 +32,7 @@ class LmCutHeuristic final : public RelaxationHeuristic {
     std::copy(base.begin(), base.end(), costs_.begin());
     std::int64_t goal_cost = exploration_.run(holding_, costs_, Combine::max, /*stop_at_goal=*/false);
     if (goal_cost == unreached) return dead_end;
+    const std::int64_t hmax = goal_cost;
     std::int64_t total = 0;
     while (goal_cost > 0) {
       mark_goal_zone();
@@ -46,7 +47,9 @@ class LmCutHeuristic final : public RelaxationHeuristic {
       clear_zones();
       goal_cost = exploration_.run(holding_, costs_, Combine::max, /*stop_at_goal=*/false);
     }
-    return total;
+    // With conditional effects the cuts can sum to less than hmax (an operator that must be applied twice is
+    // paid once); both bounds are admissible, so take the larger.
+    return std::max(total, hmax);
   }
   [[nodiscard]] bool admissible() const override { return true; }
 
