@@ -1,0 +1,5 @@
+(define (problem briefcase-2)
+  (:domain briefcase)
+  (:objects home office - location dictionary paycheck - portable)
+  (:init (at-bc home) (at dictionary home) (at paycheck home))
+  (:goal (and (at-bc office) (at dictionary office) (at paycheck home) (not (in dictionary)))))

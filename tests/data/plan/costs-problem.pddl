@@ -1,0 +1,7 @@
+(define (problem roads-3)
+  (:domain roads)
+  (:objects a b c - city)
+  (:init (at a) (road a b) (road b c) (road a c)
+         (= (length a b) 3) (= (length b c) 4.5) (= (total-cost) 0))
+  (:goal (at c))
+  (:metric minimize (total-cost)))
