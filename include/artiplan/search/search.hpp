@@ -61,6 +61,12 @@ struct SearchOptions {
   bool anytime = false;         ///< keep improving plan cost until the time limit
   Observer* observer = nullptr; ///< not owned; may be null
   StatePruner pruner;           ///< may be empty
+  // ---- additions by the search module
+  bool preferred_operators = true;  ///< gbfs / lazy-gbfs: a second open list for the heuristic's helpful actions
+  /// Split a task whose variables fall into independent parts (no operator, goal or axiom links them) and
+  /// solve each part on its own, concatenating the plans (optimal parts give an optimal whole). Never done
+  /// when a pruner is set, since it sees whole states.
+  bool decompose = true;
 };
 
 struct SearchResult {

@@ -1,0 +1,179 @@
+#include "search/best_first.hpp"
+
+namespace artiplan::search::detail {
+
+BestFirstSearch::BestFirstSearch(const CompiledTask& task, const SuccessorGenerator& generator,
+                                 const SearchOptions& options, LimitGuard& guard, NodeEvaluator& evaluator,
+                                 BestFirstConfig config)
+    : SearchBase(task, generator, options, guard),
+      evaluator_(evaluator),
+      config_(std::move(config)),
+      preferred_mask_(task.operators.size(), false) {}
+
+std::size_t BestFirstSearch::memory_bytes() const {
+  return base_memory_bytes() + (open_.size() + preferred_open_.size()) * sizeof(Entry) * 2 + closed_.capacity() +
+         evaluator_.memory_bytes();
+}
+
+void BestFirstSearch::push(const Entry& entry, bool preferred) {
+  if (preferred && config_.preferred_operators) preferred_open_.push(entry);
+  open_.push(entry);  // preferred successors go into both queues, as in Fast Downward's alternation
+}
+
+bool BestFirstSearch::pop(Entry& entry) {
+  // Alternate between the queues; after progress the preferred queue gets a run of extra turns.
+  bool use_preferred = !preferred_open_.empty() && (preferred_priority_ > 0 || (++turns_ & 1) == 0);
+  if (open_.empty() && preferred_open_.empty()) return false;
+  if (open_.empty()) use_preferred = true;
+  Queue& queue = use_preferred ? preferred_open_ : open_;
+  if (use_preferred && preferred_priority_ > 0) --preferred_priority_;
+  entry = queue.top();
+  queue.pop();
+  return true;
+}
+
+Outcome BestFirstSearch::solved(StateId goal) {
+  Outcome outcome;
+  outcome.status = Status::solved;
+  outcome.plan = extract_plan(goal);
+  outcome.cost = plan_cost(outcome.plan);
+  return outcome;
+}
+
+Outcome BestFirstSearch::exhausted() const {
+  Outcome outcome;
+  outcome.status = Status::unsolvable;
+  if (bound_pruned_ > 0) {
+    outcome.complete = false;
+    outcome.message = "no plan cheaper than the bound";
+  } else {
+    outcome.message = "the search space is exhausted: no plan exists";
+  }
+  return outcome;
+}
+
+Outcome BestFirstSearch::run() { return config_.lazy ? run_lazy() : run_eager(); }
+
+Outcome BestFirstSearch::run_eager() {
+  Outcome outcome;
+  transition_.initial_state(scratch_.data());
+  const StateId root = add_root(scratch_.data());
+  if (root == no_state) {
+    outcome.message = "the pruner rejects the initial state";
+    return outcome;
+  }
+  Key key{};
+  ++stats_.evaluated;
+  if (!evaluator_.evaluate(registry_.get(root), nullptr, 0, key)) {
+    outcome.message = "the initial state is a dead end: no plan exists";
+    return outcome;
+  }
+  if (config_.reopen) key[2] = 0;
+  push({key, sequence_++, root, 0}, false);
+  std::vector<std::uint32_t> preferred_ops;
+  while (true) {
+    if (auto limit = guard_.check(memory_bytes())) {
+      outcome.status = *limit;
+      return outcome;
+    }
+    Entry entry{};
+    if (!pop(entry)) return exhausted();
+    const StateId state = entry.state;
+    closed_.resize(registry_.size(), 0);
+    if (closed_[state] != 0) continue;  // a stale entry (reached again, or already expanded)
+    if (config_.reopen && entry.key[2] != g_[state]) continue;  // superseded by a cheaper path
+    closed_[state] = 1;
+    if (task_.is_goal(registry_.get(state))) return solved(state);
+    ++stats_.expanded;
+    if (entry.key[0] < best_key0_) {
+      if (best_key0_ != std::numeric_limits<std::int64_t>::max()) preferred_priority_ += 1000;
+      best_key0_ = entry.key[0];
+    }
+    // The parent's preferred operators were computed when it was evaluated: recompute them now only if asked.
+    preferred_ops.clear();
+    if (config_.preferred_operators) {
+      Key ignored{};
+      evaluator_.evaluate(registry_.get(state), nullptr, g_[state], ignored);
+      for (std::uint32_t op : evaluator_.preferred()) preferred_ops.push_back(op);
+      for (std::uint32_t op : preferred_ops) preferred_mask_[op] = true;
+    }
+    generator_.applicable(registry_.get(state), applicable_);
+    const std::vector<std::uint32_t> ops = applicable_;  // evaluators may call back into the generator
+    for (std::uint32_t op : ops) {
+      const std::int64_t g = g_[state] + op_cost(op);
+      if (g >= config_.cost_bound) {
+        ++bound_pruned_;
+        continue;
+      }
+      bool is_new = false;
+      const StateId next = generate(state, op, is_new);
+      if (next == no_state) continue;
+      if (!is_new) {
+        if (!config_.reopen || g >= g_[next]) continue;
+        closed_.resize(registry_.size(), 0);
+        closed_[next] = 0;  // reopened
+      }
+      set_node(next, state, op, g);
+      if (config_.goal_test_at_generation && task_.is_goal(registry_.get(next))) return solved(next);
+      ++stats_.evaluated;
+      if (!evaluator_.evaluate(registry_.get(next), registry_.get(state), g, key)) continue;
+      if (config_.reopen) key[2] = g;  // A* keys end in g, which also marks stale entries
+      push({key, sequence_++, next, 0}, preferred_mask_[op]);
+    }
+    for (std::uint32_t op : preferred_ops) preferred_mask_[op] = false;
+  }
+}
+
+Outcome BestFirstSearch::run_lazy() {
+  Outcome outcome;
+  transition_.initial_state(scratch_.data());
+  const StateId root = add_root(scratch_.data());
+  if (root == no_state) {
+    outcome.message = "the pruner rejects the initial state";
+    return outcome;
+  }
+  // Entries are (parent, operator) pairs keyed by the parent's evaluation; the root is its own entry.
+  push({Key{}, sequence_++, root, 0xFFFFFFFFU}, false);
+  std::vector<std::uint32_t> preferred_ops;
+  while (true) {
+    if (auto limit = guard_.check(memory_bytes())) {
+      outcome.status = *limit;
+      return outcome;
+    }
+    Entry entry{};
+    if (!pop(entry)) return exhausted();
+    StateId state = entry.state;
+    if (entry.op != 0xFFFFFFFFU) {
+      const std::int64_t g = g_[entry.state] + op_cost(entry.op);
+      if (g >= config_.cost_bound) {
+        ++bound_pruned_;
+        continue;
+      }
+      bool is_new = false;
+      state = generate(entry.state, entry.op, is_new);
+      if (state == no_state) continue;
+      if (!is_new) continue;  // lazy search without reopening: the first path to a state is kept
+      set_node(state, entry.state, entry.op, g);
+    }
+    closed_.resize(registry_.size(), 0);
+    if (closed_[state] != 0) continue;
+    closed_[state] = 1;
+    if (task_.is_goal(registry_.get(state))) return solved(state);
+    Key key{};
+    ++stats_.evaluated;
+    const Word* parent = entry.op == 0xFFFFFFFFU ? nullptr : registry_.get(entry.state);
+    if (!evaluator_.evaluate(registry_.get(state), parent, g_[state], key)) continue;
+    ++stats_.expanded;
+    if (key[0] < best_key0_) {
+      if (best_key0_ != std::numeric_limits<std::int64_t>::max()) preferred_priority_ += 1000;
+      best_key0_ = key[0];
+    }
+    preferred_ops.assign(evaluator_.preferred().begin(), evaluator_.preferred().end());
+    for (std::uint32_t op : preferred_ops) preferred_mask_[op] = true;
+    generator_.applicable(registry_.get(state), applicable_);
+    for (std::uint32_t op : applicable_) push({key, sequence_++, state, op}, preferred_mask_[op]);
+    for (std::uint32_t op : preferred_ops) preferred_mask_[op] = false;
+  }
+}
+
+}  // namespace artiplan::search::detail

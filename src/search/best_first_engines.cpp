@@ -1,0 +1,77 @@
+// The engines built on the best-first loop: gbfs (eager, lazy), A* and weighted A*, BFWS, the goal agenda.
+
+#include <memory>
+
+#include "search/best_first.hpp"
+#include "search/engines.hpp"
+#include "search/evaluators.hpp"
+#include "search/goal_agenda.hpp"
+
+namespace artiplan::search::detail {
+
+namespace {
+
+std::unique_ptr<Heuristic> heuristic_for(const EngineInput& in, const std::string& name) {
+  return make_heuristic(name, in.task.task, !in.task.task.has_action_costs());
+}
+
+Outcome no_heuristic(const std::string& name) {
+  Outcome outcome;
+  outcome.status = Status::unsupported;
+  outcome.message = "unknown heuristic '" + name + "'";
+  return outcome;
+}
+
+}  // namespace
+
+std::string default_heuristic(const std::string& engine) {
+  if (engine == "astar") return "lmcut";
+  return "ff";
+}
+
+Outcome run_gbfs(const EngineInput& in, bool lazy) {
+  const std::string name = in.options.heuristic.empty() ? "ff" : in.options.heuristic;
+  auto heuristic = heuristic_for(in, name);
+  if (!heuristic) return no_heuristic(name);
+  GreedyEvaluator evaluator(in.task, *heuristic);
+  BestFirstConfig config;
+  config.lazy = lazy;
+  config.preferred_operators = in.options.preferred_operators;
+  config.goal_test_at_generation = !lazy;
+  config.name = lazy ? "lazy-gbfs" : "gbfs";
+  BestFirstSearch search(in.task, in.generator, in.options, in.guard, evaluator, config);
+  return search.run();
+}
+
+Outcome run_astar(const EngineInput& in, double weight, const std::string& name, std::int64_t cost_bound) {
+  auto heuristic = heuristic_for(in, name);
+  if (!heuristic) return no_heuristic(name);
+  AStarEvaluator evaluator(in.task, *heuristic, weight);
+  BestFirstConfig config;
+  config.reopen = true;
+  config.cost_bound = cost_bound;
+  config.name = "astar";
+  BestFirstSearch search(in.task, in.generator, in.options, in.guard, evaluator, config);
+  return search.run();
+}
+
+Outcome run_bfws(const EngineInput& in) {
+  std::unique_ptr<Heuristic> ff = heuristic_for(in, "ff");
+  WidthEvaluator evaluator(in.task, 2, initial_relaxed_plan_atoms(in.task, ff.get()));
+  BestFirstConfig config;
+  config.goal_test_at_generation = true;
+  config.name = "bfws";
+  BestFirstSearch search(in.task, in.generator, in.options, in.guard, evaluator, config);
+  return search.run();
+}
+
+Outcome run_agenda(const EngineInput& in) {
+  AgendaEvaluator evaluator(in.task, goal_agenda(in.task), 1);
+  BestFirstConfig config;
+  config.goal_test_at_generation = true;
+  config.name = "agenda";
+  BestFirstSearch search(in.task, in.generator, in.options, in.guard, evaluator, config);
+  return search.run();
+}
+
+}  // namespace artiplan::search::detail

@@ -1,0 +1,129 @@
+#include "search/engine_base.hpp"
+
+#include <algorithm>
+
+namespace artiplan::search::detail {
+
+LimitGuard::LimitGuard(const Limits& limits, Observer* observer, Statistics& statistics)
+    : start_(Clock::now()),
+      time_limit_(limits.time_seconds),
+      memory_limit_bytes_(limits.memory_mib * 1024ULL * 1024ULL),
+      observer_(observer),
+      statistics_(statistics),
+      last_progress_(start_) {}
+
+double LimitGuard::elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+std::optional<Status> LimitGuard::check_now(std::size_t bytes_in_use) {
+  next_check_ = calls_ + 256;
+  const std::size_t bytes = bytes_in_use + retained_bytes;
+  statistics_.peak_memory_bytes = std::max(statistics_.peak_memory_bytes, bytes);
+  const Clock::time_point now = Clock::now();
+  if (observer_ != nullptr && now - last_progress_ > std::chrono::seconds(1)) {
+    last_progress_ = now;
+    observer_->on_progress(statistics_);
+  }
+  if (std::chrono::duration<double>(now - start_).count() >= time_limit_) return Status::time_limit;
+  // Stop before the limit: the next doubling of a pool could overshoot it, so keep a quarter in reserve.
+  if (memory_limit_bytes_ != 0 && bytes + bytes / 4 >= memory_limit_bytes_) return Status::memory_limit;
+  return std::nullopt;
+}
+
+SearchBase::SearchBase(const CompiledTask& task, const SuccessorGenerator& generator, const SearchOptions& options,
+                       LimitGuard& guard)
+    : task_(task),
+      generator_(generator),
+      options_(options),
+      guard_(guard),
+      stats_(guard.statistics()),
+      transition_(task),
+      registry_(task.layout.words()),
+      scratch_(task.layout.words()),
+      view_(task),
+      unit_cost_(!task.task.has_action_costs()) {}
+
+void SearchBase::grow_nodes() {
+  const std::size_t n = registry_.size();
+  if (parent_.size() >= n) return;
+  parent_.resize(n, no_state);
+  parent_op_.resize(n, 0);
+  g_.resize(n, 0);
+}
+
+StateId SearchBase::add_root(const Word* state) {
+  if (options_.pruner) {
+    view_.reset(state);
+    if (!options_.pruner(view_)) {
+      ++stats_.pruned;
+      return no_state;
+    }
+  }
+  const StateId id = registry_.insert(state).first;
+  grow_nodes();
+  parent_[id] = no_state;
+  g_[id] = 0;
+  return id;
+}
+
+StateId SearchBase::generate(StateId parent, std::uint32_t op, bool& is_new) {
+  transition_.apply(registry_.get(parent), op, scratch_.data());
+  ++stats_.generated;
+  const StateId known = registry_.find(scratch_.data());
+  if (known != no_state) {
+    is_new = false;
+    return known;
+  }
+  if (options_.pruner) {
+    view_.reset(scratch_.data());
+    if (!options_.pruner(view_)) {
+      ++stats_.pruned;
+      is_new = false;
+      return no_state;
+    }
+  }
+  const StateId id = registry_.insert(scratch_.data()).first;
+  grow_nodes();
+  is_new = true;
+  return id;
+}
+
+void SearchBase::set_node(StateId state, StateId parent, std::uint32_t op, std::int64_t g) {
+  parent_[state] = parent;
+  parent_op_[state] = op;
+  g_[state] = g;
+}
+
+std::vector<std::uint32_t> SearchBase::extract_plan(StateId goal) const {
+  std::vector<std::uint32_t> plan;
+  for (StateId s = goal; parent_[s] != no_state; s = parent_[s]) plan.push_back(parent_op_[s]);
+  std::reverse(plan.begin(), plan.end());
+  return plan;
+}
+
+std::int64_t plan_cost(const CompiledTask& task, const std::vector<std::uint32_t>& plan) {
+  std::int64_t cost = 0;
+  for (std::uint32_t op : plan) cost += task.task.has_action_costs() ? task.operators[op].cost : 1;
+  return cost;
+}
+
+std::int64_t SearchBase::plan_cost(const std::vector<std::uint32_t>& plan) const {
+  return detail::plan_cost(task_, plan);
+}
+
+void collect_true_facts(const CompiledTask& task, const Word* state, std::vector<task::FactId>& out) {
+  out.clear();
+  for (std::uint32_t v = 0; v < task.domain_size.size(); ++v) {
+    const std::uint32_t value = task.layout.get(state, v);
+    const task::Variable& var = task.task.variable(v);
+    if (value < var.facts.size()) out.push_back(var.facts[value]);
+  }
+}
+
+void SearchBase::collect_true_facts(const Word* state) { detail::collect_true_facts(task_, state, true_facts_); }
+
+std::size_t SearchBase::base_memory_bytes() const {
+  return registry_.memory_bytes() + parent_.capacity() * 4 + parent_op_.capacity() * 4 + g_.capacity() * 8 +
+         generator_.memory_bytes();
+}
+
+}  // namespace artiplan::search::detail

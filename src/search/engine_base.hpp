@@ -1,0 +1,129 @@
+#pragma once
+// What every engine shares: the limits (time, memory) checked from inside the loop, the pruner, the state
+// registry with search nodes kept outside the states, successor generation and plan extraction.
+
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "artiplan/search/search.hpp"
+#include "search/compiled_task.hpp"
+#include "search/state_registry.hpp"
+#include "search/successor_generator.hpp"
+#include "search/transition.hpp"
+
+namespace artiplan::search::detail {
+
+using Clock = std::chrono::steady_clock;
+
+/// The time and memory budget of one solve() call, shared by the engines it runs one after another.
+class LimitGuard {
+ public:
+  LimitGuard(const Limits& limits, Observer* observer, Statistics& statistics);
+  /// Called often (every expansion): every few hundred calls it reads the clock and the memory in use.
+  /// Returns the limit that was hit, if any.
+  std::optional<Status> check(std::size_t bytes_in_use) {
+    if (++calls_ < next_check_) return std::nullopt;
+    return check_now(bytes_in_use);
+  }
+  std::optional<Status> check_now(std::size_t bytes_in_use);
+  [[nodiscard]] double elapsed() const;
+  [[nodiscard]] double remaining() const { return time_limit_ - elapsed(); }
+  [[nodiscard]] Statistics& statistics() { return statistics_; }
+  [[nodiscard]] Observer* observer() const { return observer_; }
+  /// Memory held by engines that finished but whose results are still alive (added to every check).
+  std::size_t retained_bytes = 0;
+  void message(const std::string& text) const {
+    if (observer_ != nullptr) observer_->on_message(text);
+  }
+
+ private:
+  Clock::time_point start_;
+  double time_limit_;
+  std::size_t memory_limit_bytes_;
+  Observer* observer_;
+  Statistics& statistics_;
+  std::uint64_t calls_ = 0;
+  std::uint64_t next_check_ = 0;
+  Clock::time_point last_progress_;
+};
+
+/// The outcome of one engine run.
+struct Outcome {
+  Status status = Status::unsolvable;
+  std::vector<std::uint32_t> plan;
+  std::int64_t cost = 0;
+  std::string message;
+  bool complete = true;  ///< false: the engine is incomplete, so "unsolvable" only means "no plan found"
+  std::string engine;    ///< set by portfolios: the engine that produced this outcome
+};
+
+/// Adapts a packed state to the public StateView (for the pruner).
+class PackedStateView final : public StateView {
+ public:
+  explicit PackedStateView(const CompiledTask& task) : task_(task) {}
+  void reset(const Word* state) { state_ = state; }
+  [[nodiscard]] bool holds(task::FactId fact) const override {
+    const task::FactInfo& info = task_.task.fact(fact);
+    return task_.layout.get(state_, info.variable) == info.value;
+  }
+  [[nodiscard]] std::uint32_t value(task::VariableId variable) const override {
+    return task_.layout.get(state_, variable);
+  }
+
+ private:
+  const CompiledTask& task_;
+  const Word* state_ = nullptr;
+};
+
+/// Shared parts of the engines; the search loops live in the subclasses.
+class SearchBase {
+ public:
+  SearchBase(const CompiledTask& task, const SuccessorGenerator& generator, const SearchOptions& options,
+             LimitGuard& guard);
+
+ protected:
+  /// Interns `state` as a root (no parent); no_state when the pruner rejects it.
+  StateId add_root(const Word* state);
+  /// Computes the successor of `parent` under `op` into scratch() and interns it. Returns no_state if the
+  /// pruner rejected it; `is_new` tells whether the registry had not seen it. Counts `generated`.
+  StateId generate(StateId parent, std::uint32_t op, bool& is_new);
+  /// Sets the node of a state reached from `parent` by `op` with cost g.
+  void set_node(StateId state, StateId parent, std::uint32_t op, std::int64_t g);
+  [[nodiscard]] std::vector<std::uint32_t> extract_plan(StateId goal) const;
+  [[nodiscard]] std::int64_t plan_cost(const std::vector<std::uint32_t>& plan) const;
+  /// The facts that hold in a state (for heuristics), written to true_facts_.
+  void collect_true_facts(const Word* state);
+  /// Bytes held by this search (registry, nodes, scratch); engines add their open lists.
+  [[nodiscard]] std::size_t base_memory_bytes() const;
+  [[nodiscard]] std::int64_t op_cost(std::uint32_t op) const { return unit_cost_ ? 1 : task_.operators[op].cost; }
+
+  const CompiledTask& task_;
+  const SuccessorGenerator& generator_;
+  const SearchOptions& options_;
+  LimitGuard& guard_;
+  Statistics& stats_;
+  Transition transition_;
+  StateRegistry registry_;
+  std::vector<StateId> parent_;
+  std::vector<std::uint32_t> parent_op_;
+  std::vector<std::int64_t> g_;
+  std::vector<Word> scratch_;
+  std::vector<std::uint32_t> applicable_;
+  std::vector<task::FactId> true_facts_;
+  PackedStateView view_;
+  bool unit_cost_;
+
+ private:
+  void grow_nodes();
+};
+
+/// The facts that hold in a packed state (derived ones included), in variable order.
+void collect_true_facts(const CompiledTask& task, const Word* state, std::vector<task::FactId>& out);
+
+/// Cost of a plan in the task's own metric (unit when the task has no action costs).
+std::int64_t plan_cost(const CompiledTask& task, const std::vector<std::uint32_t>& plan);
+
+}  // namespace artiplan::search::detail

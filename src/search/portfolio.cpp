@@ -1,0 +1,70 @@
+// auto (a sequential portfolio) and the anytime mode.
+
+#include <algorithm>
+
+#include "search/engines.hpp"
+#include "search/goal_agenda.hpp"
+
+namespace artiplan::search::detail {
+
+namespace {
+
+/// Runs `run` with at most `seconds` of the remaining time (memory limit and statistics shared).
+template <typename Run>
+Outcome run_slice(const EngineInput& in, double seconds, Run run) {
+  SearchOptions options = in.options;
+  options.limits.time_seconds = std::min(seconds, in.guard.remaining());
+  LimitGuard guard(options.limits, in.options.observer, in.guard.statistics());
+  const EngineInput slice{in.task, in.generator, options, guard};
+  return run(slice);
+}
+
+bool stop(const Outcome& o) { return o.status == Status::solved || o.status == Status::memory_limit; }
+
+}  // namespace
+
+Outcome run_auto(const EngineInput& in) {
+  // A goal agenda of several stages means goals that must be reached in order: follow it first.
+  const bool ordered_goals = goal_agenda(in.task).size() > 1;
+  const double total = in.guard.remaining();
+  Outcome o;
+  if (ordered_goals) {
+    o = run_slice(in, std::max(1.0, total * 0.3), [](const EngineInput& s) { return run_agenda(s); });
+    o.engine = "agenda";
+    if (stop(o) || (o.status == Status::unsolvable && o.complete)) return o;
+  }
+  o = run_slice(in, std::max(1.0, in.guard.remaining() * 0.5), [](const EngineInput& s) { return run_bfws(s); });
+  o.engine = "bfws";
+  if (stop(o) || (o.status == Status::unsolvable && o.complete)) return o;
+  o = run_slice(in, in.guard.remaining(), [](const EngineInput& s) { return run_gbfs(s, true); });
+  o.engine = "lazy-gbfs";
+  if (o.status == Status::time_limit && in.guard.remaining() > 0) o.status = Status::time_limit;
+  return o;
+}
+
+Outcome run_anytime(const EngineInput& in, Outcome first) {
+  Outcome best = std::move(first);
+  Observer* observer = in.options.observer;
+  if (observer != nullptr) observer->on_plan(best.plan, best.cost);
+  // Restarts with falling weights, each bounded by the best cost so far (as LAMA does); the last one is A*
+  // with an admissible heuristic, whose exhaustion proves the best plan optimal.
+  const std::vector<double> weights{5.0, 3.0, 2.0, 1.5, 1.0};
+  for (double w : weights) {
+    if (in.guard.remaining() <= 0) break;
+    const std::string heuristic = w > 1.0 ? "ff" : "lmcut";
+    Outcome next = run_astar(in, w, heuristic, best.cost);
+    if (next.status == Status::solved && next.cost < best.cost) {
+      next.engine = best.engine;
+      best = std::move(next);
+      if (observer != nullptr) observer->on_plan(best.plan, best.cost);
+    } else if (next.status == Status::time_limit || next.status == Status::memory_limit) {
+      break;
+    } else if (w == 1.0 && next.status == Status::unsolvable) {
+      in.guard.message("anytime: no plan cheaper than " + std::to_string(best.cost) + " exists (proven optimal)");
+    }
+  }
+  best.status = Status::solved;
+  return best;
+}
+
+}  // namespace artiplan::search::detail

@@ -1,0 +1,62 @@
+// bfs, IW(k) and serialised IW: one breadth-first loop, with or without novelty pruning, with goal tests that
+// ask either for the goal or for one more goal than the state the subsearch started from.
+
+#include "search/breadth_first.hpp"
+#include "search/engines.hpp"
+
+namespace artiplan::search::detail {
+
+Outcome run_bfs(const EngineInput& in) {
+  BreadthFirstSearch search(in.task, in.generator, in.options, in.guard, 0,
+                            [&](const Word* s) { return in.task.is_goal(s); });
+  std::vector<Word> initial(in.task.layout.words());
+  Transition(in.task).initial_state(initial.data());
+  return search.run(initial.data());
+}
+
+Outcome run_iw(const EngineInput& in, int max_width) {
+  std::vector<Word> initial(in.task.layout.words());
+  Transition(in.task).initial_state(initial.data());
+  Outcome last;
+  for (int k = 1; k <= max_width; ++k) {
+    BreadthFirstSearch search(in.task, in.generator, in.options, in.guard, k,
+                              [&](const Word* s) { return in.task.is_goal(s); });
+    last = search.run(initial.data());
+    if (last.status != Status::unsolvable || last.complete) return last;
+  }
+  return last;
+}
+
+Outcome run_siw(const EngineInput& in, int max_width) {
+  std::vector<Word> current(in.task.layout.words());
+  Transition(in.task).initial_state(current.data());
+  Outcome total;
+  total.status = Status::solved;
+  while (!in.task.is_goal(current.data())) {
+    const std::uint32_t unmet = in.task.unsatisfied_goals(current.data());
+    Outcome step;
+    std::vector<Word> reached;
+    for (int k = 1; k <= max_width; ++k) {
+      BreadthFirstSearch search(in.task, in.generator, in.options, in.guard, k,
+                                [&](const Word* s) { return in.task.unsatisfied_goals(s) < unmet; });
+      step = search.run(current.data());
+      if (step.status == Status::solved) {
+        reached = search.goal_state();
+        break;
+      }
+      if (step.status != Status::unsolvable) return step;  // a limit
+    }
+    if (step.status != Status::solved) {
+      step.complete = false;
+      step.message = "SIW(" + std::to_string(max_width) + ") found no way to achieve another goal (" +
+                     std::to_string(unmet) + " left; SIW is incomplete, so this is not a proof)";
+      return step;
+    }
+    total.plan.insert(total.plan.end(), step.plan.begin(), step.plan.end());
+    current = reached;
+  }
+  total.cost = plan_cost(in.task, total.plan);
+  return total;
+}
+
+}  // namespace artiplan::search::detail
