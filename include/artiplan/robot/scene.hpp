@@ -1,0 +1,64 @@
+#pragma once
+// The scene of a manipulation: where the table (and so the object) is in the robot's base frame, how the
+// grippers approach the links, and which two arms of the robot do the work. Read from a JSON file
+// (schema in docs/robot.md); every field has a default matching Baxter at the simulated cafe table.
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "artiplan/articulated/object.hpp"
+
+namespace artiplan::robot {
+
+/// A scene file that cannot be used; the message names the file and the field.
+class SceneError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A planar frame lying on a horizontal surface: origin (metres) and heading (degrees) in the robot base frame.
+struct TableFrame {
+  double x = 0.65;      ///< the object's table frame sits 0.65 m in front of `base` ...
+  double y = 0.0;
+  double z = -0.155;    ///< ... on the table top, 0.155 m below `base` (Gazebo cafe table: 0.775 − 0.93)
+  double yaw_deg = 0.0;
+};
+
+struct GraspSettings {
+  double height = 0.015;          ///< gripper endpoint above the table top when grasping (m)
+  double approach_height = 0.10;  ///< pre-grasp and retreat: this far above the grasp (m)
+  double arc_step_deg = 5.0;      ///< largest rotation between two arc waypoints
+  double max_joint_step = 0.5;    ///< rad: a larger change of any joint between consecutive waypoints of a
+                                  ///< grasped motion is a discontinuity (the arm would have to reconfigure)
+};
+
+/// One arm: the chain from `base_link` to the gripper endpoint `tip_link`, and its configuration before the
+/// first step (joint name → value; joints not listed start at 0, clamped into their limits).
+struct ArmSpec {
+  std::string name;
+  std::string base_link;
+  std::string tip_link;
+  std::vector<std::pair<std::string, double>> start;
+};
+
+struct Scene {
+  TableFrame table;
+  /// The object's base pose in the table frame; when absent, the object description's own base pose is used.
+  std::optional<articulated::Pose2> object_base;
+  GraspSettings grasp;
+  std::vector<ArmSpec> arms = baxter_arms();
+
+  /// Baxter's arms from `base` to `left_gripper` / `right_gripper`, starting at the untuck pose of tuck_arms.py.
+  static std::vector<ArmSpec> baxter_arms();
+};
+
+/// Parses scene JSON; missing fields keep their defaults, unknown fields and wrong types are errors.
+/// Throws SceneError("SOURCE: field: what is wrong").
+Scene parse_scene(const std::string& json_text, const std::string& source_name);
+Scene load_scene(const std::string& path);
+/// The scene as JSON (every field written out).
+std::string write_scene(const Scene& scene);
+
+}  // namespace artiplan::robot

@@ -1,0 +1,135 @@
+#pragma once
+// From a decoded plan to joint targets for a two-armed robot. For every rotation of joint j_i one arm holds
+// the link on the still side (l_{i-1}) and the other grasps the link on the moving side (l_i) at its midpoint
+// and carries it round the joint in small steps, its gripper pointing down and its yaw turning with the link.
+// Both arm assignments (and both gripper yaws, which are equivalent for a parallel gripper) are tried; the
+// feasible one with the least joint motion wins. See docs/robot.md for the design and the JSON schema.
+
+#include <Eigen/Geometry>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "artiplan/articulated/decoding.hpp"
+#include "artiplan/articulated/object.hpp"
+#include "artiplan/robot/chain.hpp"
+#include "artiplan/robot/ik.hpp"
+#include "artiplan/robot/scene.hpp"
+#include "artiplan/robot/urdf.hpp"
+
+namespace artiplan::robot {
+
+/// An arm ready for planning: its chain and where it starts.
+struct Arm {
+  std::string name;
+  KinematicChain chain;
+  Eigen::VectorXd start;
+};
+
+/// The scene's two arms built from a robot model. Throws RobotModelError (bad link) or SceneError (a start
+/// value for a joint the chain does not have, or outside its limits).
+std::vector<Arm> make_arms(const RobotModel& model, const Scene& scene);
+
+/// A gripper pose in the robot base frame.
+struct GripperPose {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< metres
+  double yaw_deg = 0;  ///< heading of the gripper's x axis (the jaw's long side) in the base xy plane, (-180, 180]
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+};
+/// The pose of an arm's tip for joint values q (what targets.json reports: poses are always FK of the angles).
+GripperPose gripper_pose(const KinematicChain& chain, const Eigen::VectorXd& q);
+/// The top-down grasp pose: tool z pointing straight down, tool x along `yaw_deg`.
+Eigen::Isometry3d top_down_pose(const Eigen::Vector3d& position, double yaw_deg);
+
+enum class WaypointKind { pre_grasp, grasp, arc, release, retreat };
+const char* to_string(WaypointKind kind);
+
+struct Waypoint {
+  WaypointKind kind = WaypointKind::grasp;
+  bool gripper_closed = false;  ///< the gripper's state while at this waypoint
+  GripperPose pose;
+  Eigen::VectorXd q;
+};
+
+struct HoldTarget {
+  std::string arm;
+  std::size_t link = 0;  ///< 1-based l_i held; 0 when the rotated joint is j1 (the still side is the table)
+  bool holds = false;    ///< false for j1: the arm stays where it is, out of the way
+  GripperPose pose;
+  Eigen::VectorXd q;
+};
+
+struct RotateTarget {
+  std::string arm;
+  std::size_t link = 0;  ///< 1-based l_i: the link right after the rotated joint
+  std::vector<Waypoint> waypoints;
+};
+
+struct StepTargets {
+  std::size_t index = 0;  ///< 1-based step of the plan
+  articulated::ActionCall action;
+  articulated::Rotation rotation;
+  HoldTarget holding;
+  RotateTarget rotating;
+  double joint_motion = 0;  ///< rad, summed over both arms and every waypoint (the quantity minimised)
+};
+
+/// Why an arm cannot do its part: the IK verdicts, or a jump in a grasped motion.
+enum class FailureReason { out_of_reach, joint_limits, discontinuity };
+const char* to_string(FailureReason reason);
+
+struct ArmFailure {
+  std::string arm;
+  std::string role;       ///< "holding" or "rotating"
+  std::size_t link = 0;
+  WaypointKind waypoint = WaypointKind::grasp;
+  std::size_t waypoint_index = 0;  ///< 0-based among the role's waypoints (0 for holding)
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< the target pose that failed (base frame)
+  double yaw_deg = 0;
+  FailureReason reason = FailureReason::out_of_reach;
+  [[nodiscard]] std::string describe() const;
+};
+
+struct InfeasibleStep {
+  std::size_t index = 0;
+  articulated::ActionCall action;
+  articulated::Rotation rotation;
+  std::vector<ArmFailure> failures;  ///< one per arm assignment tried
+  [[nodiscard]] std::string describe() const;
+};
+
+struct TargetOptions {
+  bool all_infeasible = false;  ///< go on past an infeasible step to list every one (else stop at the first)
+  IkOptions ik;
+};
+
+struct TargetsResult {
+  std::vector<std::string> arm_names;
+  std::vector<std::vector<std::string>> joint_names;  ///< per arm
+  std::vector<Eigen::VectorXd> start;                 ///< per arm
+  articulated::Pose2 object_base;                     ///< the object's base pose used (table frame)
+  std::vector<StepTargets> steps;
+  std::vector<InfeasibleStep> infeasible;
+  [[nodiscard]] bool feasible() const { return infeasible.empty(); }
+};
+
+/// Where link l_`link` (1-based) has its midpoint, and its heading, in the robot base frame, for absolute
+/// orientations `absolute` (degrees, l1..ln) of `object` placed by `scene`. The point is at grasp height.
+struct LinkGrasp {
+  Eigen::Vector3d position;
+  double heading_deg;
+};
+LinkGrasp link_grasp(const Scene& scene, const articulated::ArticulatedObject& object,
+                     const std::vector<double>& absolute, std::size_t link);
+
+/// Plans every step. `object` is the object description's object (the scene's object_base, when given,
+/// replaces its base pose); `initial_absolute` the orientations before the first step.
+/// Throws std::invalid_argument when the steps do not fit the object (joint beyond the last link).
+TargetsResult plan_targets(const std::vector<Arm>& arms, const Scene& scene,
+                           const articulated::ArticulatedObject& object, const std::vector<double>& initial_absolute,
+                           const std::vector<articulated::DecodedStep>& steps, const TargetOptions& options = {});
+
+/// targets.json (schema in docs/robot.md).
+std::string write_targets(const TargetsResult& result, const std::string& robot_name);
+
+}  // namespace artiplan::robot

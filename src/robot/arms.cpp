@@ -1,0 +1,32 @@
+// Building the scene's arms from a robot model.
+#include <algorithm>
+
+#include "artiplan/robot/targets.hpp"
+
+namespace artiplan::robot {
+
+std::vector<Arm> make_arms(const RobotModel& model, const Scene& scene) {
+  std::vector<Arm> arms;
+  for (const ArmSpec& spec : scene.arms) {
+    Arm arm{spec.name, model.chain(spec.base_link, spec.tip_link), {}};
+    arm.start = arm.chain.clamped(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(arm.chain.dof())));
+    const std::vector<std::string> names = arm.chain.joint_names();
+    for (const auto& [joint, value] : spec.start) {
+      const auto found = std::find(names.begin(), names.end(), joint);
+      if (found == names.end())
+        throw SceneError("arm '" + spec.name + "': start: joint '" + joint + "' is not on the chain from '" +
+                         spec.base_link + "' to '" + spec.tip_link + "'");
+      const auto index = static_cast<std::size_t>(found - names.begin());
+      const ChainJoint& limits = arm.chain.joints[index];
+      if (limits.limited() && (value < limits.lower - 1e-9 || value > limits.upper + 1e-9))
+        throw SceneError("arm '" + spec.name + "': start: " + joint + " = " + std::to_string(value) +
+                         " is outside its limits [" + std::to_string(limits.lower) + ", " +
+                         std::to_string(limits.upper) + "]");
+      arm.start[static_cast<Eigen::Index>(index)] = value;
+    }
+    arms.push_back(std::move(arm));
+  }
+  return arms;
+}
+
+}  // namespace artiplan::robot
