@@ -14,12 +14,14 @@ namespace {
 class FFHeuristic final : public RelaxationHeuristic {
  public:
   FFHeuristic(const task::Task& task, bool unit_costs)
-      : RelaxationHeuristic(task, unit_costs),
+      : RelaxationHeuristic(task, unit_costs, /*share_effects=*/true),
         prop_marked_(relaxed_.num_props()),
         rule_marked_(relaxed_.num_rules()),
         operator_marked_(relaxed_.num_operators()),
         preferred_marked_(relaxed_.num_operators()),
-        fact_added_(relaxed_.num_facts()) {
+        fact_added_(relaxed_.num_facts()),
+        token_fireable_(relaxed_.num_props()) {
+    fireable_tokens_.reserve(relaxed_.num_props());
     open_.reserve(relaxed_.num_props());
     marked_props_.reserve(relaxed_.num_props());
     plan_rules_.reserve(relaxed_.num_rules());
@@ -71,22 +73,38 @@ class FFHeuristic final : public RelaxationHeuristic {
     open_.push_back(p);
   }
 
+  // Held in the evaluated state: reached at cost 0 without a supporter.
   [[nodiscard]] bool holds_in_state(PropId p) const {
-    if (exploration_.supporter(p) == no_id) return exploration_.cost(p) == 0;
-    const RuleId r = relaxed_.precondition_rule_of(p);  // pre(o) holds when o's precondition does
-    if (r == no_id || exploration_.supporter(p) != r) return false;
-    const auto pre = relaxed_.preconditions(r);
-    return std::all_of(pre.begin(), pre.end(),
-                       [&](PropId q) { return exploration_.supporter(q) == no_id && exploration_.cost(q) == 0; });
+    return exploration_.supporter(p) == no_id && exploration_.cost(p) == 0;
   }
 
-  // Preferred: an operator with a planned rule whose preconditions (effect condition included) all hold now.
+  // Preferred: an operator with a planned rule whose preconditions hold now; for its token rule (the way to its
+  // conditional effects), one of the planned effect rules on that token must also have its condition holding.
   void collect_preferred_and_facts() {
+    for (RuleId r : plan_rules_) {
+      if (relaxed_.owner(r) != no_id) continue;
+      const auto pre = relaxed_.preconditions(r);
+      PropId token = no_id;
+      bool rest_holds = true;
+      for (PropId q : pre) {
+        if (relaxed_.is_token(q))
+          token = q;
+        else
+          rest_holds = rest_holds && holds_in_state(q);
+      }
+      if (token != no_id && rest_holds && !token_fireable_[token]) {
+        token_fireable_[token] = 1;
+        fireable_tokens_.push_back(token);
+      }
+    }
     for (RuleId r : plan_rules_) {
       const std::uint32_t owner = relaxed_.owner(r);
       if (owner != no_id && !preferred_marked_[owner]) {
         const auto pre = relaxed_.preconditions(r);
-        if (std::all_of(pre.begin(), pre.end(), [&](PropId q) { return holds_in_state(q); })) {
+        const auto eff = relaxed_.effects(r);
+        const bool via_token = eff.size() == 1 && relaxed_.is_token(eff[0]);
+        if (std::all_of(pre.begin(), pre.end(), [&](PropId q) { return holds_in_state(q); }) &&
+            (!via_token || token_fireable_[eff[0]])) {
           preferred_marked_[owner] = 1;
           preferred_.push_back(owner);
         }
@@ -107,6 +125,8 @@ class FFHeuristic final : public RelaxationHeuristic {
     for (task::OperatorId o : plan_operators_) operator_marked_[o] = 0;
     for (task::OperatorId o : preferred_) preferred_marked_[o] = 0;
     for (task::FactId f : plan_facts_) fact_added_[f] = 0;
+    for (PropId p : fireable_tokens_) token_fireable_[p] = 0;
+    fireable_tokens_.clear();
     marked_props_.clear();
     plan_rules_.clear();
     plan_operators_.clear();
@@ -119,6 +139,8 @@ class FFHeuristic final : public RelaxationHeuristic {
   std::vector<RuleId> plan_rules_;
   std::vector<task::OperatorId> plan_operators_, preferred_;
   std::vector<task::FactId> plan_facts_;
+  std::vector<std::uint8_t> token_fireable_;
+  std::vector<PropId> fireable_tokens_;
 };
 
 }  // namespace

@@ -15,7 +15,7 @@ namespace {
 class LmCutHeuristic final : public RelaxationHeuristic {
  public:
   LmCutHeuristic(const task::Task& task, bool unit_costs)
-      : RelaxationHeuristic(task, unit_costs),
+      : RelaxationHeuristic(task, unit_costs, /*share_effects=*/false),
         costs_(relaxed_.num_operators()),
         zone_(relaxed_.num_props()),
         in_cut_(relaxed_.num_operators()) {
@@ -84,10 +84,10 @@ class LmCutHeuristic final : public RelaxationHeuristic {
         if (!exploration_.fired(r) || exploration_.pcf(r) != p) continue;
         for (PropId q : relaxed_.effects(r)) {
           if (zone_[q] == goal_zone) {
-            const std::uint32_t owner = relaxed_.owner(r);  // a 0-cost edge never enters the goal zone
-            if (owner != no_id && !in_cut_[owner]) {
-              in_cut_[owner] = 1;
-              cut_.push_back(owner);
+            const std::uint32_t payer = relaxed_.cost_operator(r);  // a 0-cost edge never enters the goal zone
+            if (payer != no_id && !in_cut_[payer]) {
+              in_cut_[payer] = 1;
+              cut_.push_back(payer);
             }
           } else if (zone_[q] == unknown) {
             push_zone(q, before_goal_zone);

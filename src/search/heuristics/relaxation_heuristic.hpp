@@ -12,8 +12,8 @@ namespace artiplan::search::heuristics {
 
 class RelaxationHeuristic : public Heuristic {
  protected:
-  RelaxationHeuristic(const task::Task& task, bool unit_costs)
-      : relaxed_(task, unit_costs), exploration_(relaxed_), fact_marks_(relaxed_.num_facts()) {
+  RelaxationHeuristic(const task::Task& task, bool unit_costs, bool share_effects)
+      : relaxed_(task, unit_costs, share_effects), exploration_(relaxed_), fact_marks_(relaxed_.num_facts()) {
     holding_.reserve(relaxed_.num_props());
   }
 

@@ -39,8 +39,8 @@ std::int64_t RelaxedExploration::explore(std::span<const PropId> holding,
         rule.value = cost;  // settled in non-decreasing order: the latest precondition is the most expensive
       if (--rule.remaining != 0) continue;
       rule.pcf = p;
-      const std::uint32_t owner = task_.owner(r);
-      const std::int64_t reached = rule.value + (owner == no_id ? 0 : operator_costs[owner]);
+      const std::uint32_t payer = task_.cost_operator(r);
+      const std::int64_t reached = rule.value + (payer == no_id ? 0 : operator_costs[payer]);
       for (PropId q : task_.effects(r)) {
         PropState& target = props_[q];
         if (reached < target.cost) {

@@ -37,8 +37,8 @@ class RelaxedExploration {
   [[nodiscard]] PropId pcf(RuleId r) const { return rules_[r].pcf; }
   /// The rule's cost under the costs of the last run.
   [[nodiscard]] std::int64_t rule_cost(RuleId r, std::span<const std::int64_t> operator_costs) const {
-    const std::uint32_t owner = task_.owner(r);
-    return owner == no_id ? 0 : operator_costs[owner];
+    const std::uint32_t payer = task_.cost_operator(r);
+    return payer == no_id ? 0 : operator_costs[payer];
   }
 
  private:

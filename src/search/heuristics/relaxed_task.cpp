@@ -1,6 +1,7 @@
 #include "search/heuristics/relaxed_task.hpp"
 
 #include <algorithm>
+#include <map>
 #include <stdexcept>
 
 namespace artiplan::search::heuristics {
@@ -19,7 +20,8 @@ std::uint32_t narrow(std::size_t value) {
 
 }  // namespace
 
-RelaxedTask::RelaxedTask(const task::Task& task, bool unit_costs) : num_facts_(task.num_facts()) {
+RelaxedTask::RelaxedTask(const task::Task& task, bool unit_costs, bool share_effects)
+    : num_facts_(task.num_facts()) {
   const std::size_t num_ops = task.num_operators();
 
   // Which facts occur negatively (outside derived ones) decides which neg/none propositions exist.
@@ -53,13 +55,44 @@ RelaxedTask::RelaxedTask(const task::Task& task, bool unit_costs) : num_facts_(t
     neg_prop_of[f] = narrow(next++);
     neg_props_.push_back({neg_prop_of[f], f});
   }
-  std::vector<PropId> precondition_prop_of(num_ops, no_id);
+  // Groups of operators with conditional effects (see the header): identical effect lists and equal costs when
+  // sharing, one operator each otherwise.
+  costs_.resize(num_ops);
   for (task::OperatorId o = 0; o < num_ops; ++o)
-    if (task.op(o).num_effects > 0) precondition_prop_of[o] = narrow(next++);
+    costs_[o] = unit_costs ? 1 : std::max<std::int64_t>(0, task.op(o).cost);
+  std::vector<std::uint32_t> group_of(num_ops, no_id);
+  std::vector<task::OperatorId> group_representative;
+  std::map<std::vector<std::uint32_t>, std::uint32_t> group_by_effects;
+  std::vector<std::uint32_t> key;
+  for (task::OperatorId o = 0; o < num_ops; ++o) {
+    const task::OperatorView view = task.op(o);
+    if (view.num_effects == 0) continue;
+    if (share_effects) {
+      key.assign({static_cast<std::uint32_t>(costs_[o]), static_cast<std::uint32_t>(costs_[o] >> 32)});
+      for (std::uint32_t i = 0; i < view.num_effects; ++i) {
+        const task::ConditionalEffectView effect = task.effect(view.first_effect + i);
+        key.push_back(narrow(effect.condition.size()));
+        for (const task::Literal& l : effect.condition) key.push_back(l.fact * 2U + (l.positive ? 1U : 0U));
+        key.push_back(narrow(effect.add.size()));
+        key.insert(key.end(), effect.add.begin(), effect.add.end());
+        key.push_back(narrow(effect.del.size()));
+        key.insert(key.end(), effect.del.begin(), effect.del.end());
+      }
+      const auto [found, fresh] = group_by_effects.emplace(key, narrow(group_representative.size()));
+      if (fresh) group_representative.push_back(o);
+      group_of[o] = found->second;
+    } else {
+      group_of[o] = narrow(group_representative.size());
+      group_representative.push_back(o);
+    }
+  }
+  const std::size_t first_token = next;
+  next += group_representative.size();
   true_ = narrow(next++);
   goal_ = narrow(next++);
   num_props_ = next;
-  precondition_rule_.assign(num_props_, no_id);
+  is_token_.assign(num_props_, 0);
+  for (std::size_t g = 0; g < group_representative.size(); ++g) is_token_[first_token + g] = 1;
 
   auto map_literals = [&](std::span<const task::Literal> literals, std::vector<PropId>& out) {
     for (const task::Literal& l : literals) {
@@ -70,61 +103,57 @@ RelaxedTask::RelaxedTask(const task::Task& task, bool unit_costs) : num_facts_(t
     }
   };
   // A rule that deletes a fact of v and adds none of v's facts may leave v without a value: none(v).
-  auto add_none_effects = [&](std::span<const task::FactId> del, std::span<const task::FactId> adds_a,
-                              std::span<const task::FactId> adds_b, std::vector<PropId>& out) {
+  auto add_none_effects = [&](std::span<const task::FactId> del, std::span<const task::FactId> adds,
+                              std::vector<PropId>& out) {
     for (task::FactId d : del) {
       const task::VariableId v = task.fact(d).variable;
       if (none_prop_of[v] == no_id) continue;
       auto same_variable = [&](task::FactId a) { return task.fact(a).variable == v; };
-      if (std::none_of(adds_a.begin(), adds_a.end(), same_variable) &&
-          std::none_of(adds_b.begin(), adds_b.end(), same_variable))
-        out.push_back(none_prop_of[v]);
+      if (std::none_of(adds.begin(), adds.end(), same_variable)) out.push_back(none_prop_of[v]);
     }
   };
 
-  costs_.resize(num_ops);
-  std::vector<PropId> pre, base, add;
+  std::vector<PropId> pre, add;
   for (task::OperatorId o = 0; o < num_ops; ++o) {
     const task::OperatorView view = task.op(o);
-    costs_[o] = unit_costs ? 1 : std::max<std::int64_t>(0, view.cost);
-    base.clear();
-    map_literals(view.precondition, base);
-    if (view.num_effects > 0) {
-      const PropId aux = precondition_prop_of[o];
-      precondition_rule_[aux] = add_rule(base, {aux}, no_id);
-      base.assign(1, aux);
-    }
+    pre.clear();
+    map_literals(view.precondition, pre);
+    if (view.num_effects > 0) add_rule(pre, {narrow(first_token + group_of[o])}, o, no_id);
     add.assign(view.add.begin(), view.add.end());
-    add_none_effects(view.del, view.add, {}, add);
-    if (!add.empty()) add_rule(base, add, o);
+    add_none_effects(view.del, view.add, add);
+    if (!add.empty()) add_rule(pre, add, o, o);
+  }
+  for (std::size_t g = 0; g < group_representative.size(); ++g) {
+    const task::OperatorView view = task.op(group_representative[g]);
     for (std::uint32_t i = 0; i < view.num_effects; ++i) {
       const task::ConditionalEffectView effect = task.effect(view.first_effect + i);
-      pre = base;
+      pre.assign(1, narrow(first_token + g));
       map_literals(effect.condition, pre);
       add.assign(effect.add.begin(), effect.add.end());
-      add_none_effects(effect.del, effect.add, view.add, add);
-      if (!add.empty()) add_rule(pre, add, o);
+      add_none_effects(effect.del, effect.add, add);
+      if (!add.empty()) add_rule(pre, add, no_id, group_representative[g]);
     }
   }
   for (const NegProp& neg : neg_props_) {
     const task::Variable& variable = task.variable(task.fact(neg.fact).variable);
     for (task::FactId g : variable.facts)
-      if (g != neg.fact) add_rule({g}, {neg.prop}, no_id);
-    if (variable.has_none_value) add_rule({none_prop_of[task.fact(neg.fact).variable]}, {neg.prop}, no_id);
+      if (g != neg.fact) add_rule({g}, {neg.prop}, no_id, no_id);
+    if (variable.has_none_value) add_rule({none_prop_of[task.fact(neg.fact).variable]}, {neg.prop}, no_id, no_id);
   }
   for (task::AxiomId a = 0; a < task.num_axioms(); ++a) {
     const task::AxiomView axiom = task.axiom(a);
     pre.clear();
     map_literals(axiom.body, pre);
-    add_rule(pre, {axiom.head}, no_id);
+    add_rule(pre, {axiom.head}, no_id, no_id);
   }
   pre.clear();
   map_literals(task.goal(), pre);
-  add_rule(pre, {goal_}, no_id);
+  add_rule(pre, {goal_}, no_id, no_id);
   build_indexes();
 }
 
-RuleId RelaxedTask::add_rule(std::vector<PropId> pre, std::vector<PropId> add, std::uint32_t owner) {
+RuleId RelaxedTask::add_rule(std::vector<PropId> pre, std::vector<PropId> add, std::uint32_t owner,
+                             std::uint32_t cost_operator) {
   if (pre.empty()) pre.push_back(true_);
   sort_unique(pre);
   sort_unique(add);
@@ -136,6 +165,7 @@ RuleId RelaxedTask::add_rule(std::vector<PropId> pre, std::vector<PropId> add, s
   add_.insert(add_.end(), add.begin(), add.end());
   rule.add_end = narrow(add_.size());
   rule.owner = owner;
+  rule.cost_operator = cost_operator;
   rules_.push_back(rule);
   return narrow(rules_.size() - 1);
 }

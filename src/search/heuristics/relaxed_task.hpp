@@ -5,13 +5,18 @@
 // Propositions: the task's facts first (prop id == fact id), then auxiliary ones:
 //  - none(v):   variable v holds no fact (only for variables that some negative condition needs);
 //  - neg(f):    fact f does not hold; reached from every other value of f's variable (a 0-cost rule each);
-//  - pre(o):    operator o's precondition holds (for operators with conditional effects, so that the
-//               precondition is shared by all their effect rules instead of copied into each);
+//  - token(G):  some operator of group G has its precondition satisfied. A group holds operators with
+//               conditional effects; with `share_effects`, all operators of equal cost and identical lists of
+//               conditional effects (in the articulated model: every rotation of one joint in one direction),
+//               otherwise each such operator alone. The group's effect rules are built once, on its token.
 //  - true:      holds in every state (the precondition of rules that have none);
 //  - goal:      reached by one 0-cost rule whose preconditions are the goal literals.
-// Rules: one per operator for its unconditional adds and one per conditional effect (preconditions: pre(o)
-// plus the effect condition), both carrying the operator's cost; 0-cost rules for pre(o), neg(f), the goal,
-// and one per axiom (derived facts). A negative condition on a derived fact is dropped (treated as true).
+// Rules: one per operator for its unconditional adds, carrying the operator's cost; a 0-cost rule per operator
+// with conditional effects from its precondition to its group's token; one per conditional effect of a group
+// (preconditions: the token plus the effect condition), carrying the group's cost; 0-cost rules for neg(f),
+// the goal, and one per axiom (derived facts). A negative condition on a derived fact is dropped (true).
+// Sharing is exact for hmax and hadd: min over o of (pre(o) (+) cond) + c equals (min over o of pre(o)) (+)
+// cond + c when every o costs c. LM-cut reduces costs operator by operator, so it uses share_effects = false.
 
 #include <cstdint>
 #include <limits>
@@ -28,7 +33,7 @@ inline constexpr std::uint32_t no_id = std::numeric_limits<std::uint32_t>::max()
 
 class RelaxedTask {
  public:
-  RelaxedTask(const task::Task& task, bool unit_costs);
+  RelaxedTask(const task::Task& task, bool unit_costs, bool share_effects);
 
   [[nodiscard]] std::size_t num_props() const { return num_props_; }
   [[nodiscard]] std::size_t num_facts() const { return num_facts_; }
@@ -41,8 +46,11 @@ class RelaxedTask {
   [[nodiscard]] std::span<const PropId> effects(RuleId r) const {
     return {add_.data() + rules_[r].add_begin, rules_[r].add_end - rules_[r].add_begin};
   }
-  /// The operator whose cost the rule carries, or no_id for a 0-cost rule.
+  /// The operator that the rule stands for in a relaxed plan (its unconditional rule, its token rule), or no_id.
   [[nodiscard]] std::uint32_t owner(RuleId r) const { return rules_[r].owner; }
+  /// The operator whose cost the rule carries (for a shared effect rule: any operator of the group, all cost
+  /// the same), or no_id for a 0-cost rule.
+  [[nodiscard]] std::uint32_t cost_operator(RuleId r) const { return rules_[r].cost_operator; }
   /// Rules that have p among their preconditions.
   [[nodiscard]] std::span<const RuleId> consumers(PropId p) const {
     return {consumers_.data() + consumer_begin_[p], consumer_begin_[p + 1] - consumer_begin_[p]};
@@ -57,8 +65,7 @@ class RelaxedTask {
   [[nodiscard]] std::span<const std::int64_t> operator_costs() const { return costs_; }
   [[nodiscard]] PropId goal_prop() const { return goal_; }
   [[nodiscard]] PropId true_prop() const { return true_; }
-  /// For a pre(o) proposition, the rule that derives it; no_id for every other proposition.
-  [[nodiscard]] RuleId precondition_rule_of(PropId p) const { return precondition_rule_[p]; }
+  [[nodiscard]] bool is_token(PropId p) const { return is_token_[p] != 0; }
 
   /// The propositions that hold in the state where exactly `true_facts` hold: those facts, true, and the
   /// neg/none propositions the state satisfies. `marks` is scratch of num_facts() zero bytes, left zeroed.
@@ -70,6 +77,7 @@ class RelaxedTask {
     std::uint32_t pre_begin, pre_end;
     std::uint32_t add_begin, add_end;
     std::uint32_t owner;
+    std::uint32_t cost_operator;
   };
   struct NoneProp {
     PropId prop;
@@ -80,7 +88,7 @@ class RelaxedTask {
     task::FactId fact;
   };
 
-  PropId add_rule(std::vector<PropId> pre, std::vector<PropId> add, std::uint32_t owner);
+  RuleId add_rule(std::vector<PropId> pre, std::vector<PropId> add, std::uint32_t owner, std::uint32_t cost_operator);
   void build_indexes();
 
   std::size_t num_facts_ = 0;
@@ -94,7 +102,7 @@ class RelaxedTask {
   std::vector<std::uint32_t> achiever_begin_;
   std::vector<RuleId> achievers_;
   std::vector<std::int64_t> costs_;
-  std::vector<RuleId> precondition_rule_;
+  std::vector<std::uint8_t> is_token_;
   std::vector<NoneProp> none_props_;
   std::vector<task::FactId> none_facts_;
   std::vector<NegProp> neg_props_;
