@@ -11,6 +11,13 @@ namespace artiplan::task {
 
 struct GroundingOptions {
   bool find_mutex_groups = true;  ///< off: every fact is a binary variable
+  // --- additions by the task module
+  /// Keep one of several operators whose preconditions, effects and cost are identical (they differ only
+  /// in their arguments, e.g. the two link orders of one rotation); either is a valid plan step.
+  bool merge_duplicate_operators = true;
+  /// A precondition whose disjunctive normal form has more conjunctions than this is compiled into
+  /// derived predicates instead of being split into operator copies.
+  std::size_t max_disjunction_copies = 16;
 };
 
 struct GroundingStatistics {
@@ -22,6 +29,17 @@ struct GroundingStatistics {
   std::size_t static_facts = 0;              ///< true static facts, evaluated away
   std::size_t pruned_operators = 0;          ///< operators dropped as never applicable
   std::size_t mutex_groups = 0;              ///< variables with more than one fact
+  // --- additions by the task module
+  std::size_t duplicate_operators = 0;       ///< operators merged into an identical one (see GroundingOptions)
+  std::size_t compiled_disjunctions = 0;     ///< disjunctions compiled into derived predicates
+  std::size_t invariant_candidates = 0;      ///< invariant candidates checked by the mutex analysis
+};
+
+/// Thrown for well-formed input that uses a construct the grounder does not support (for example a
+/// conditional action cost or a metric other than total-cost). It is a PddlError, with located diagnostics.
+class UnsupportedError : public pddl::PddlError {
+ public:
+  using pddl::PddlError::PddlError;
 };
 
 /// Grounds a (checked) domain and problem. Throws pddl::PddlError for input the grounder refuses (with the

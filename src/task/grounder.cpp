@@ -1,0 +1,109 @@
+// ground(): normalise, instantiate by relaxed reachability, find mutex groups, build the Task.
+
+#include "artiplan/task/grounder.hpp"
+
+#include <chrono>
+
+#include "task/ground_task.hpp"
+#include "task/mutex.hpp"
+#include "task/normalize.hpp"
+
+namespace artiplan::task {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::string atom_name(const detail::LiftedTask& lifted, const detail::AtomTable& table, std::uint32_t atom) {
+  std::string name = "(" + lifted.predicates[table.predicate(atom)].name;
+  for (std::uint32_t object : table.arg_span(atom)) {
+    name += ' ';
+    name += lifted.objects[object];
+  }
+  return name + ")";
+}
+
+Task build_task(const detail::LiftedTask& lifted, const detail::AtomTable& table, const detail::GroundTask& g,
+                const std::vector<detail::MutexGroup>& groups) {
+  TaskBuilder b;
+  for (std::size_t f = 0; f < g.fact_atom.size(); ++f) b.add_fact(atom_name(lifted, table, g.fact_atom[f]), g.fact_derived[f]);
+  for (const detail::MutexGroup& group : groups) b.add_variable(group.name, group.facts, group.has_none_value);
+
+  std::vector<std::string> arguments;
+  for (const detail::GroundTask::Operator& op : g.operators) {
+    const detail::LiftedAction& action = lifted.actions[op.action];
+    arguments.clear();
+    const std::uint32_t* binding = table.args(op.atom);
+    for (std::uint32_t i = 0; i < action.num_parameters; ++i) arguments.push_back(lifted.objects[binding[i]]);
+    b.begin_operator(action.name, arguments, op.cost);
+    for (std::uint32_t k = op.pre_begin; k < op.pre_end; ++k) b.add_precondition(g.literals[k]);
+    for (std::uint32_t k = op.add_begin; k < op.add_end; ++k) b.add_effect(g.lists[k], true);
+    for (std::uint32_t k = op.del_begin; k < op.del_end; ++k) b.add_effect(g.lists[k], false);
+    for (std::uint32_t e = op.effects_begin; e < op.effects_end; ++e) {
+      const detail::GroundTask::Effect& eff = g.effects[e];
+      const std::span<const Literal> literals(g.literals);
+      const std::span<const FactId> lists(g.lists);
+      b.add_conditional_effect(literals.subspan(eff.cond_begin, eff.cond_end - eff.cond_begin),
+                               lists.subspan(eff.add_begin, eff.add_end - eff.add_begin),
+                               lists.subspan(eff.del_begin, eff.del_end - eff.del_begin));
+    }
+  }
+  for (const detail::GroundTask::Axiom& a : g.axioms) {
+    const std::span<const Literal> literals(g.literals);
+    b.add_axiom(a.head, literals.subspan(a.body_begin, a.body_end - a.body_begin), a.layer);
+  }
+  b.set_initial(g.initial);
+  std::vector<Literal> goal = g.goal;
+  if (g.goal_impossible) {
+    // A fact that nothing ever adds: the goal is unreachable, and the task says so plainly.
+    goal.assign(1, Literal{b.add_fact("(unreachable-goal)"), true});
+  }
+  b.set_goal(std::move(goal));
+  b.set_action_costs(lifted.use_costs);
+  b.set_names(lifted.domain_name, lifted.problem_name);
+  return b.finish();
+}
+
+}  // namespace
+
+Task ground(const pddl::Domain& domain, const pddl::Problem& problem, const GroundingOptions& options,
+            GroundingStatistics* statistics) {
+  const auto start = Clock::now();
+  detail::NormalizeOptions normalize_options;
+  normalize_options.max_disjunction_copies = options.max_disjunction_copies;
+  const detail::LiftedTask lifted = detail::normalize(domain, problem, normalize_options);
+  const double normalize_seconds = seconds_since(start);
+
+  const auto ground_start = Clock::now();
+  detail::AtomTable table;
+  detail::InstantiateOptions instantiate_options;
+  instantiate_options.merge_duplicate_operators = options.merge_duplicate_operators;
+  const detail::GroundTask g = detail::instantiate(lifted, table, instantiate_options);
+  const double ground_seconds = seconds_since(ground_start);
+
+  const auto mutex_start = Clock::now();
+  std::vector<detail::MutexGroup> groups;
+  detail::MutexStatistics mutex_statistics;
+  if (options.find_mutex_groups) groups = detail::find_mutex_groups(lifted, table, g, &mutex_statistics);
+  const double mutex_seconds = seconds_since(mutex_start);
+
+  Task task = build_task(lifted, table, g, groups);
+  if (statistics != nullptr) {
+    statistics->normalize_seconds = normalize_seconds;
+    statistics->ground_seconds = ground_seconds;
+    statistics->mutex_seconds = mutex_seconds;
+    statistics->total_seconds = seconds_since(start);
+    statistics->relaxed_reachable_facts = g.relaxed_reachable_facts;
+    statistics->static_facts = g.static_facts;
+    statistics->pruned_operators = g.pruned_operators;
+    statistics->mutex_groups = groups.size();
+    statistics->duplicate_operators = g.duplicate_operators;
+    statistics->compiled_disjunctions = lifted.compiled_disjunctions;
+    statistics->invariant_candidates = mutex_statistics.candidates;
+  }
+  return task;
+}
+
+}  // namespace artiplan::task

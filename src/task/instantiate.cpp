@@ -1,0 +1,729 @@
+// Grounding by relaxed reachability: the lifted task becomes Datalog rules (action applicability,
+// projections of it onto each effect's variables, effect atoms, axioms), the fixpoint gives every
+// reachable atom and action binding, and the operators and axioms are then instantiated from it with
+// static facts evaluated away.
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "artiplan/task/grounder.hpp"
+#include "task/datalog.hpp"
+#include "task/ground_task.hpp"
+
+namespace artiplan::task::detail {
+namespace {
+
+[[noreturn]] void fail(const pddl::Location& where, const std::string& message) {
+  pddl::Diagnostics d;
+  d.error(where, message);
+  throw pddl::PddlError(std::move(d));
+}
+
+constexpr std::uint32_t static_true = UINT32_MAX;      // atom status: holds in every state
+constexpr std::uint32_t always_false = UINT32_MAX - 1;  // atom status: never holds (a dead derived atom)
+
+bool literal_less(const Literal& a, const Literal& b) {
+  return a.fact != b.fact ? a.fact < b.fact : a.positive < b.positive;
+}
+
+template <typename T, typename Less>
+void sort_unique(std::vector<T>& v, std::size_t begin, Less less) {
+  std::sort(v.begin() + static_cast<std::ptrdiff_t>(begin), v.end(), less);
+  v.erase(std::unique(v.begin() + static_cast<std::ptrdiff_t>(begin), v.end()), v.end());
+}
+
+std::uint64_t mix(std::uint64_t h, std::uint64_t v) { return (h ^ (v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2))); }
+
+/// Assigns each derived predicate its stratum; throws when negation goes through a cycle.
+std::vector<std::uint32_t> stratify(const LiftedTask& lifted) {
+  std::vector<std::uint32_t> stratum(lifted.predicates.size(), 0);
+  std::size_t num_derived = 0;
+  for (const Predicate& p : lifted.predicates) num_derived += p.kind == PredicateKind::derived ? 1 : 0;
+  for (std::size_t round = 0;; ++round) {
+    bool changed = false;
+    for (const LiftedAxiom& axiom : lifted.axioms) {
+      for (const LiftedLiteral& l : axiom.body) {
+        if (lifted.predicates[l.atom.predicate].kind != PredicateKind::derived) continue;
+        const std::uint32_t need = stratum[l.atom.predicate] + (l.positive ? 0U : 1U);
+        if (stratum[axiom.head] < need) {
+          stratum[axiom.head] = need;
+          changed = true;
+          if (need > num_derived) {
+            fail(axiom.location, "the derived predicates are not stratifiable: '" +
+                                     lifted.predicates[axiom.head].name + "' depends on the negation of '" +
+                                     lifted.predicates[l.atom.predicate].name + "' through a cycle");
+          }
+        }
+      }
+    }
+    if (!changed) break;
+  }
+  return stratum;
+}
+
+class Instantiator {
+ public:
+  Instantiator(const LiftedTask& lifted, AtomTable& table, const InstantiateOptions& options)
+      : lifted_(lifted), table_(table), options_(options), datalog_(table) {}
+
+  GroundTask run() {
+    const std::vector<std::uint32_t> strata = stratify(lifted_);
+    register_predicates();
+    build_rules();
+    for (const LiftedAtom& a : lifted_.init) {
+      std::vector<std::uint32_t> args;
+      for (Term t : a.args) args.push_back(object_of(t));
+      datalog_.add_fact(a.predicate, args.data());
+    }
+    datalog_.run();
+    classify_atoms();
+    ground_axioms(strata);
+    ground_operators();
+    ground_initial_and_goal();
+    return std::move(out_);
+  }
+
+ private:
+  // ---- rules --------------------------------------------------------------------------------------------
+  void register_predicates() {
+    for (const Predicate& p : lifted_.predicates) {
+      const std::uint32_t id = table_.add_predicate(p.arity);
+      if (p.kind == PredicateKind::type) {
+        datalog_.set_low_priority(id);
+        if (p.name == "type:object") object_type_ = id;
+      }
+    }
+  }
+
+  /// Body atoms and filters of a condition, as the delete relaxation sees it: negative literals over
+  /// fluent and derived atoms are assumed satisfiable, static ones are tested exactly.
+  void add_condition(const std::vector<LiftedLiteral>& literals, std::vector<RuleAtom>& body,
+                     std::vector<Filter>& filters) const {
+    for (const LiftedLiteral& l : literals) {
+      const PredicateKind kind = lifted_.predicates[l.atom.predicate].kind;
+      if (kind == PredicateKind::equality) {
+        Filter f;
+        f.kind = l.positive ? Filter::Kind::equal : Filter::Kind::not_equal;
+        f.a = l.atom.args[0];
+        f.b = l.atom.args[1];
+        filters.push_back(std::move(f));
+      } else if (l.positive) {
+        body.push_back(RuleAtom{l.atom.predicate, l.atom.args});
+      } else if (kind == PredicateKind::fixed) {
+        Filter f;
+        f.kind = Filter::Kind::absent;
+        f.atom = RuleAtom{l.atom.predicate, l.atom.args};
+        filters.push_back(std::move(f));
+      }
+    }
+  }
+
+  /// Type atoms for variables [begin, end): `object` is left out when another atom binds the variable.
+  void add_types(const std::vector<PredicateId>& types, std::uint32_t begin, std::uint32_t end,
+                 std::vector<RuleAtom>& body) const {
+    const std::size_t original = body.size();
+    for (std::uint32_t v = begin; v < end; ++v) {
+      if (types[v] == object_type_) {
+        bool bound = false;
+        for (std::size_t i = 0; i < original && !bound; ++i)
+          for (Term t : body[i].args) bound = bound || t == static_cast<Term>(v);
+        if (bound) continue;
+      }
+      body.push_back(RuleAtom{types[v], {static_cast<Term>(v)}});
+    }
+  }
+
+  static void used_action_variables(const LiftedEffect& e, std::uint32_t num_bound, std::vector<Term>& out) {
+    auto visit = [&](const LiftedAtom& a) {
+      for (Term t : a.args)
+        if (!is_constant(t) && static_cast<std::uint32_t>(t) < num_bound &&
+            std::find(out.begin(), out.end(), t) == out.end())
+          out.push_back(t);
+    };
+    for (const LiftedLiteral& l : e.condition) visit(l.atom);
+    for (const LiftedAtom& a : e.add) visit(a);
+    for (const LiftedAtom& a : e.del) visit(a);
+    std::sort(out.begin(), out.end());
+  }
+
+  void build_rules() {
+    for (std::uint32_t i = 0; i < lifted_.actions.size(); ++i) {
+      const LiftedAction& action = lifted_.actions[i];
+      const auto num_vars = static_cast<std::uint32_t>(action.variable_types.size());
+      Rule rule;
+      rule.num_variables = num_vars;
+      add_condition(action.precondition, rule.body, rule.filters);
+      add_types(action.variable_types, 0, action.num_bound, rule.body);
+      RuleAtom applicable{table_.add_predicate(action.num_bound), {}};
+      for (std::uint32_t v = 0; v < action.num_bound; ++v) applicable.args.push_back(static_cast<Term>(v));
+      action_predicate_.push_back(applicable.predicate);
+      rule.heads.push_back(applicable);
+
+      // Each effect joins against the projection of the binding onto the variables it uses, so that
+      // bindings differing elsewhere are not joined again.
+      std::vector<std::pair<std::vector<Term>, std::uint32_t>> projections;
+      ActionPlans plans;
+      for (const LiftedEffect& e : action.effects) {
+        EffectPlan plan;
+        add_condition(e.condition, plan.body, plan.filters);
+        const std::uint32_t condition_atoms = static_cast<std::uint32_t>(plan.body.size());
+        for (std::uint32_t v : e.variables) {
+          bool bound = false;
+          if (action.variable_types[v] == object_type_)
+            for (std::uint32_t a = 0; a < condition_atoms && !bound; ++a)
+              for (Term t : plan.body[a].args) bound = bound || t == static_cast<Term>(v);
+          if (!bound) plan.body.push_back(RuleAtom{action.variable_types[v], {static_cast<Term>(v)}});
+        }
+        std::vector<bool> prebound(num_vars, false);
+        for (std::uint32_t v = 0; v < action.num_bound; ++v) prebound[v] = true;
+        plans.effects.push_back(std::move(plan));
+        plans.prebound = prebound;
+
+        if (e.add.empty()) continue;
+        std::vector<Term> used;
+        used_action_variables(e, action.num_bound, used);
+        std::uint32_t projection = UINT32_MAX;
+        for (const auto& [vars, predicate] : projections)
+          if (vars == used) projection = predicate;
+        if (projection == UINT32_MAX) {
+          projection = table_.add_predicate(static_cast<std::uint32_t>(used.size()));
+          projections.emplace_back(used, projection);
+          rule.heads.push_back(RuleAtom{projection, used});
+        }
+        Rule effect_rule;
+        effect_rule.num_variables = num_vars;
+        effect_rule.body.push_back(RuleAtom{projection, used});
+        add_condition(e.condition, effect_rule.body, effect_rule.filters);
+        const EffectPlan& p = plans.effects.back();
+        for (std::size_t a = condition_atoms; a < p.body.size(); ++a) effect_rule.body.push_back(p.body[a]);
+        for (const LiftedAtom& a : e.add) effect_rule.heads.push_back(RuleAtom{a.predicate, a.args});
+        effect_rules_.push_back(std::move(effect_rule));
+      }
+      action_plans_.push_back(std::move(plans));
+      datalog_.add_rule(std::move(rule));
+    }
+    for (Rule& r : effect_rules_) datalog_.add_rule(std::move(r));
+    effect_rules_.clear();
+
+    for (const LiftedAxiom& axiom : lifted_.axioms) {
+      const auto num_vars = static_cast<std::uint32_t>(axiom.variable_types.size());
+      Rule rule;
+      rule.num_variables = num_vars;
+      add_condition(axiom.body, rule.body, rule.filters);
+      add_types(axiom.variable_types, 0, num_vars, rule.body);
+      RuleAtom instance{table_.add_predicate(num_vars), {}};
+      for (std::uint32_t v = 0; v < num_vars; ++v) instance.args.push_back(static_cast<Term>(v));
+      axiom_predicate_.push_back(instance.predicate);
+      rule.heads.push_back(instance);
+      RuleAtom head{axiom.head, {}};
+      for (std::uint32_t v = 0; v < axiom.arity; ++v) head.args.push_back(static_cast<Term>(v));
+      rule.heads.push_back(head);
+      datalog_.add_rule(std::move(rule));
+    }
+    // Effect plans are made after every rule exists (plans create the indexes they need).
+    for (ActionPlans& plans : action_plans_)
+      for (EffectPlan& p : plans.effects) p.plan = datalog_.plan(p.body, p.filters, plans.prebound);
+  }
+
+  // ---- atoms -> facts ---------------------------------------------------------------------------------
+  void classify_atoms() {
+    status_.assign(table_.size(), always_false);
+    for (std::uint32_t atom = 0; atom < table_.size(); ++atom) {
+      const std::uint32_t p = table_.predicate(atom);
+      if (p >= lifted_.predicates.size()) continue;  // internal
+      switch (lifted_.predicates[p].kind) {
+        case PredicateKind::fluent:
+          ++out_.relaxed_reachable_facts;
+          status_[atom] = static_cast<std::uint32_t>(out_.fact_atom.size());
+          out_.fact_atom.push_back(atom);
+          out_.fact_derived.push_back(false);
+          break;
+        case PredicateKind::fixed:
+          ++out_.relaxed_reachable_facts;
+          ++out_.static_facts;
+          status_[atom] = static_true;
+          break;
+        case PredicateKind::type:
+          status_[atom] = static_true;
+          break;
+        case PredicateKind::derived:
+          ++out_.relaxed_reachable_facts;
+          status_[atom] = always_false;  // decided by ground_axioms
+          break;
+        default:
+          break;
+      }
+    }
+  }
+
+  enum class Truth { fact, holds, fails };
+
+  /// Evaluates a literal under `binding`; for Truth::fact, `atom` is the atom that decides it.
+  Truth evaluate(const LiftedLiteral& l, const std::uint32_t* binding, std::uint32_t& atom) {
+    const std::vector<Term>& args = l.atom.args;
+    if (l.atom.predicate == lifted_.equality) {
+      const bool equal = value(args[0], binding) == value(args[1], binding);
+      return equal == l.positive ? Truth::holds : Truth::fails;
+    }
+    scratch_.resize(args.size());
+    for (std::size_t i = 0; i < args.size(); ++i) scratch_[i] = value(args[i], binding);
+    atom = table_.find(l.atom.predicate, scratch_.data());
+    if (atom == AtomTable::npos) return l.positive ? Truth::fails : Truth::holds;
+    const std::uint32_t s = status_[atom];
+    if (s == static_true) return l.positive ? Truth::holds : Truth::fails;
+    if (s == always_false && lifted_.predicates[l.atom.predicate].kind != PredicateKind::derived)
+      return l.positive ? Truth::fails : Truth::holds;
+    if (s == always_false && derived_decided_) return l.positive ? Truth::fails : Truth::holds;
+    return Truth::fact;
+  }
+
+  static std::uint32_t value(Term t, const std::uint32_t* binding) {
+    return is_constant(t) ? object_of(t) : binding[t];
+  }
+
+  std::uint32_t find_atom(const LiftedAtom& a, const std::uint32_t* binding) {
+    scratch_.resize(a.args.size());
+    for (std::size_t i = 0; i < a.args.size(); ++i) scratch_[i] = value(a.args[i], binding);
+    return table_.find(a.predicate, scratch_.data());
+  }
+
+  // ---- axioms -----------------------------------------------------------------------------------------
+  struct AtomAxiom {
+    std::uint32_t head_atom;
+    std::uint32_t layer;
+    std::vector<std::pair<std::uint32_t, bool>> body;  // (atom, positive) over fluent or derived atoms
+    bool alive = true;
+  };
+
+  void ground_axioms(const std::vector<std::uint32_t>& strata) {
+    std::vector<std::uint32_t> used_strata;
+    for (const LiftedAxiom& a : lifted_.axioms) used_strata.push_back(strata[a.head]);
+    sort_unique(used_strata, 0, std::less<>());
+    std::vector<AtomAxiom> axioms;
+    for (std::uint32_t k = 0; k < lifted_.axioms.size(); ++k) {
+      const LiftedAxiom& lifted = lifted_.axioms[k];
+      const auto layer = static_cast<std::uint32_t>(
+          std::lower_bound(used_strata.begin(), used_strata.end(), strata[lifted.head]) - used_strata.begin());
+      for (std::uint32_t instance : datalog_.atoms_of(axiom_predicate_[k])) {
+        const std::uint32_t* binding = table_.args(instance);
+        std::vector<std::uint32_t> bound(binding, binding + lifted.variable_types.size());
+        AtomAxiom axiom;
+        axiom.layer = layer;
+        axiom.head_atom = find_atom(LiftedAtom{lifted.head, head_args(lifted.arity)}, bound.data());
+        bool ok = true;
+        for (const LiftedLiteral& l : lifted.body) {
+          std::uint32_t atom = 0;
+          const Truth t = evaluate(l, bound.data(), atom);
+          if (t == Truth::fails) ok = false;
+          if (t == Truth::fact) axiom.body.emplace_back(atom, l.positive);
+          if (!ok) break;
+        }
+        if (ok) axioms.push_back(std::move(axiom));
+      }
+    }
+    // Derived atoms that hold in every state (an axiom with an empty body) or in none (no axiom left).
+    constexpr std::uint8_t open = 0, always = 1, never = 2;
+    std::unordered_map<std::uint32_t, std::uint8_t> state;
+    for (const AtomAxiom& a : axioms) state.emplace(a.head_atom, open);
+    auto state_of = [&](std::uint32_t atom) -> std::uint8_t {
+      if (lifted_.predicates[table_.predicate(atom)].kind != PredicateKind::derived) return open;
+      auto it = state.find(atom);
+      return it == state.end() ? never : it->second;
+    };
+    for (bool changed = true; changed;) {
+      changed = false;
+      std::unordered_map<std::uint32_t, std::uint32_t> alive_count;
+      for (AtomAxiom& a : axioms) {
+        if (!a.alive) continue;
+        if (state_of(a.head_atom) == always) {
+          a.alive = false;
+          continue;
+        }
+        std::size_t kept = 0;
+        for (const auto& [atom, positive] : a.body) {
+          const std::uint8_t s = state_of(atom);
+          if ((s == always && !positive) || (s == never && positive)) {
+            a.alive = false;
+            break;
+          }
+          if (s == open) a.body[kept++] = {atom, positive};
+        }
+        if (!a.alive) {
+          changed = true;
+          continue;
+        }
+        a.body.resize(kept);
+        if (a.body.empty()) {
+          state[a.head_atom] = always;
+          a.alive = false;
+          changed = true;
+          continue;
+        }
+        ++alive_count[a.head_atom];
+      }
+      for (auto& [atom, s] : state) {
+        if (s == open && alive_count.find(atom) == alive_count.end()) {
+          s = never;
+          changed = true;
+        }
+      }
+    }
+    for (const auto& [atom, s] : state) {
+      if (s == always) {
+        status_[atom] = static_true;
+        ++out_.static_facts;
+      }
+    }
+    // Surviving derived atoms become derived facts, in atom order (deterministic).
+    std::vector<std::uint32_t> derived_atoms;
+    for (const auto& [atom, s] : state)
+      if (s == open) derived_atoms.push_back(atom);
+    std::sort(derived_atoms.begin(), derived_atoms.end());
+    for (std::uint32_t atom : derived_atoms) {
+      status_[atom] = static_cast<std::uint32_t>(out_.fact_atom.size());
+      out_.fact_atom.push_back(atom);
+      out_.fact_derived.push_back(true);
+    }
+    derived_decided_ = true;
+    for (const AtomAxiom& a : axioms) {
+      if (!a.alive) continue;
+      GroundTask::Axiom g{};
+      g.body_begin = static_cast<std::uint32_t>(out_.literals.size());
+      for (const auto& [atom, positive] : a.body) out_.literals.push_back(Literal{status_[atom], positive});
+      std::sort(out_.literals.begin() + g.body_begin, out_.literals.end(), literal_less);
+      g.body_end = static_cast<std::uint32_t>(out_.literals.size());
+      g.head = status_[a.head_atom];
+      g.layer = a.layer;
+      out_.num_layers = std::max(out_.num_layers, a.layer + 1);
+      out_.axioms.push_back(g);
+    }
+  }
+
+  static std::vector<Term> head_args(std::uint32_t arity) {
+    std::vector<Term> args;
+    for (std::uint32_t v = 0; v < arity; ++v) args.push_back(static_cast<Term>(v));
+    return args;
+  }
+
+  // ---- operators ----------------------------------------------------------------------------------------
+  struct EffectPlan {
+    std::vector<RuleAtom> body;
+    std::vector<Filter> filters;
+    JoinPlan plan;
+  };
+  struct ActionPlans {
+    std::vector<bool> prebound;
+    std::vector<EffectPlan> effects;
+  };
+  struct TempEffect {
+    std::uint32_t cond_begin, cond_end, add_begin, add_end, del_begin, del_end;
+  };
+
+  std::int64_t evaluate_cost(const LiftedAction& action, const std::uint32_t* binding) {
+    if (!lifted_.use_costs) return 1;
+    double cost = action.cost.constant;
+    for (const FunctionTerm& term : action.cost.terms) {
+      std::vector<std::uint32_t> key{term.function};
+      for (Term t : term.args) key.push_back(value(t, binding));
+      auto it = lifted_.function_values.find(key);
+      if (it == lifted_.function_values.end()) {
+        std::string name = "(" + lifted_.function_names[term.function];
+        for (std::size_t i = 1; i < key.size(); ++i) name += " " + lifted_.objects[key[i]];
+        fail(term.location, "the cost " + name + ") of action '" + action.name + "' has no value in the problem's :init");
+      }
+      cost += it->second;
+    }
+    if (cost < 0 || std::floor(cost) != cost || cost > 9.0e18)
+      fail(action.cost.location, "action '" + action.name + "' has cost " + std::to_string(cost) +
+                                     "; costs must be non-negative integers");
+    return static_cast<std::int64_t>(cost);
+  }
+
+  void ground_operators() {
+    std::vector<std::uint32_t> binding;
+    for (std::uint32_t i = 0; i < lifted_.actions.size(); ++i) {
+      const LiftedAction& action = lifted_.actions[i];
+      ActionPlans& plans = action_plans_[i];
+      binding.assign(action.variable_types.size() + 1, 0);
+      for (std::uint32_t instance : datalog_.atoms_of(action_predicate_[i])) {
+        const std::uint32_t* args = table_.args(instance);
+        std::copy(args, args + action.num_bound, binding.begin());
+        build_operator(i, instance, action, plans, binding.data());
+      }
+    }
+  }
+
+  void build_operator(std::uint32_t action_id, std::uint32_t instance, const LiftedAction& action,
+                      ActionPlans& plans, std::uint32_t* binding) {
+    pre_.clear();
+    uadd_.clear();
+    udel_.clear();
+    tlits_.clear();
+    tfacts_.clear();
+    teffects_.clear();
+    for (const LiftedLiteral& l : action.precondition) {
+      std::uint32_t atom = 0;
+      const Truth t = evaluate(l, binding, atom);
+      if (t == Truth::fails) return drop();
+      if (t == Truth::fact) pre_.push_back(Literal{status_[atom], l.positive});
+    }
+    sort_unique(pre_, 0, literal_less);
+    for (std::size_t k = 1; k < pre_.size(); ++k)
+      if (pre_[k].fact == pre_[k - 1].fact) return drop();  // p and not p
+
+    for (std::size_t e = 0; e < action.effects.size(); ++e) {
+      const LiftedEffect& effect = action.effects[e];
+      const EffectPlan& plan = plans.effects[e];
+      auto found = [&](const std::uint32_t* b) { add_effect_instance(effect, b); };
+      datalog_.enumerate(plan.plan, plan.body, plan.filters, binding, found);
+    }
+    finish_operator(action_id, instance, evaluate_cost(action, binding));
+  }
+
+  void drop() { ++out_.pruned_operators; }
+
+  bool in_precondition(Literal l) const { return std::binary_search(pre_.begin(), pre_.end(), l, literal_less); }
+
+  void add_effect_instance(const LiftedEffect& effect, const std::uint32_t* binding) {
+    TempEffect t{};
+    t.cond_begin = static_cast<std::uint32_t>(tlits_.size());
+    for (const LiftedLiteral& l : effect.condition) {
+      std::uint32_t atom = 0;
+      const Truth truth = evaluate(l, binding, atom);
+      if (truth == Truth::fails) return tlits_.resize(t.cond_begin);
+      if (truth != Truth::fact) continue;
+      const Literal literal{status_[atom], l.positive};
+      if (in_precondition(literal)) continue;  // guaranteed by the precondition
+      if (in_precondition(Literal{literal.fact, !literal.positive})) return tlits_.resize(t.cond_begin);
+      tlits_.push_back(literal);
+    }
+    t.cond_end = static_cast<std::uint32_t>(tlits_.size());
+    t.add_begin = static_cast<std::uint32_t>(tfacts_.size());
+    for (const LiftedAtom& a : effect.add) {
+      const std::uint32_t atom = find_atom(a, binding);
+      if (atom != AtomTable::npos && status_[atom] < always_false) tfacts_.push_back(status_[atom]);
+    }
+    t.add_end = t.del_begin = static_cast<std::uint32_t>(tfacts_.size());
+    for (const LiftedAtom& a : effect.del) {
+      const std::uint32_t atom = find_atom(a, binding);
+      if (atom != AtomTable::npos && status_[atom] < always_false) tfacts_.push_back(status_[atom]);
+    }
+    t.del_end = static_cast<std::uint32_t>(tfacts_.size());
+    if (t.cond_begin == t.cond_end) {  // unconditional after simplification
+      uadd_.insert(uadd_.end(), tfacts_.begin() + t.add_begin, tfacts_.begin() + t.add_end);
+      udel_.insert(udel_.end(), tfacts_.begin() + t.del_begin, tfacts_.begin() + t.del_end);
+      tfacts_.resize(t.add_begin);
+      return;
+    }
+    teffects_.push_back(t);
+  }
+
+  /// Simplifies and canonicalises the operator in the scratch buffers, then appends it unless it does
+  /// nothing or (with merging on) duplicates an earlier operator of the same action.
+  void finish_operator(std::uint32_t action_id, std::uint32_t instance, std::int64_t cost) {
+    std::sort(uadd_.begin(), uadd_.end());
+    uadd_.erase(std::unique(uadd_.begin(), uadd_.end()), uadd_.end());
+    std::sort(udel_.begin(), udel_.end());
+    udel_.erase(std::unique(udel_.begin(), udel_.end()), udel_.end());
+    auto added = [this](FactId f) { return std::binary_search(uadd_.begin(), uadd_.end(), f); };
+    // deletes then adds: an unconditionally added fact stays true, whatever deletes it
+    std::erase_if(udel_, added);
+    std::erase_if(udel_, [this](FactId f) { return in_precondition(Literal{f, false}); });
+
+    // Conditional effects: canonical order inside, then sorted and de-duplicated as a whole.
+    effect_lits_.clear();
+    effect_facts_.clear();
+    canonical_.clear();
+    for (const TempEffect& t : teffects_) {
+      TempEffect c{};
+      c.cond_begin = static_cast<std::uint32_t>(effect_lits_.size());
+      effect_lits_.insert(effect_lits_.end(), tlits_.begin() + t.cond_begin, tlits_.begin() + t.cond_end);
+      sort_unique(effect_lits_, c.cond_begin, literal_less);
+      bool contradictory = false;
+      for (std::size_t k = c.cond_begin + 1; k < effect_lits_.size(); ++k)
+        contradictory = contradictory || effect_lits_[k].fact == effect_lits_[k - 1].fact;
+      c.cond_end = static_cast<std::uint32_t>(effect_lits_.size());
+      c.add_begin = static_cast<std::uint32_t>(effect_facts_.size());
+      for (std::uint32_t k = t.add_begin; k < t.add_end; ++k)
+        if (!added(tfacts_[k])) effect_facts_.push_back(tfacts_[k]);
+      sort_unique(effect_facts_, c.add_begin, std::less<>());
+      c.add_end = c.del_begin = static_cast<std::uint32_t>(effect_facts_.size());
+      for (std::uint32_t k = t.del_begin; k < t.del_end; ++k) {
+        const FactId f = tfacts_[k];
+        if (added(f) || in_precondition(Literal{f, false})) continue;
+        if (std::binary_search(effect_facts_.begin() + c.add_begin, effect_facts_.begin() + c.add_end, f)) continue;
+        effect_facts_.push_back(f);
+      }
+      sort_unique(effect_facts_, c.del_begin, std::less<>());
+      c.del_end = static_cast<std::uint32_t>(effect_facts_.size());
+      if (contradictory || (c.add_begin == c.add_end && c.del_begin == c.del_end)) {
+        effect_lits_.resize(c.cond_begin);
+        effect_facts_.resize(c.add_begin);
+        continue;
+      }
+      canonical_.push_back(c);
+    }
+    auto range_less = [](auto& v, std::uint32_t ab, std::uint32_t ae, std::uint32_t bb, std::uint32_t be, auto less) {
+      return std::lexicographical_compare(v.begin() + ab, v.begin() + ae, v.begin() + bb, v.begin() + be, less);
+    };
+    auto effect_less = [&](const TempEffect& a, const TempEffect& b) {
+      if (range_less(effect_lits_, a.cond_begin, a.cond_end, b.cond_begin, b.cond_end, literal_less)) return true;
+      if (range_less(effect_lits_, b.cond_begin, b.cond_end, a.cond_begin, a.cond_end, literal_less)) return false;
+      if (range_less(effect_facts_, a.add_begin, a.add_end, b.add_begin, b.add_end, std::less<>())) return true;
+      if (range_less(effect_facts_, b.add_begin, b.add_end, a.add_begin, a.add_end, std::less<>())) return false;
+      return range_less(effect_facts_, a.del_begin, a.del_end, b.del_begin, b.del_end, std::less<>());
+    };
+    auto effect_equal = [&](const TempEffect& a, const TempEffect& b) { return !effect_less(a, b) && !effect_less(b, a); };
+    std::sort(canonical_.begin(), canonical_.end(), effect_less);
+    canonical_.erase(std::unique(canonical_.begin(), canonical_.end(), effect_equal), canonical_.end());
+
+    // An unconditional add of a precondition fact does nothing unless something may delete the fact.
+    std::erase_if(uadd_, [&](FactId f) {
+      if (!in_precondition(Literal{f, true})) return false;
+      if (std::binary_search(udel_.begin(), udel_.end(), f)) return false;
+      for (const TempEffect& c : canonical_)
+        if (std::binary_search(effect_facts_.begin() + c.del_begin, effect_facts_.begin() + c.del_end, f)) return false;
+      return true;
+    });
+    if (uadd_.empty() && udel_.empty() && canonical_.empty()) return drop();
+
+    std::uint64_t hash = mix(0, static_cast<std::uint64_t>(cost));
+    hash = mix(hash, action_name_id(action_id));
+    for (const Literal& l : pre_) hash = mix(hash, l.fact * 2ULL + (l.positive ? 1 : 0));
+    hash = mix(hash, 0xadd);
+    for (FactId f : uadd_) hash = mix(hash, f);
+    hash = mix(hash, 0xde1);
+    for (FactId f : udel_) hash = mix(hash, f);
+    for (const TempEffect& c : canonical_) {
+      hash = mix(hash, 0xeff);
+      for (std::uint32_t k = c.cond_begin; k < c.cond_end; ++k)
+        hash = mix(hash, effect_lits_[k].fact * 2ULL + (effect_lits_[k].positive ? 1 : 0));
+      for (std::uint32_t k = c.add_begin; k < c.del_end; ++k) hash = mix(hash, effect_facts_[k] + 1);
+    }
+    if (options_.merge_duplicate_operators) {
+      auto& same_hash = seen_operators_[hash];
+      for (std::uint32_t other : same_hash) {
+        if (equal_to_stored(other, action_id, cost)) {
+          ++out_.duplicate_operators;
+          return;
+        }
+      }
+      same_hash.push_back(static_cast<std::uint32_t>(out_.operators.size()));
+    }
+
+    GroundTask::Operator op{};
+    op.action = action_id;
+    op.atom = instance;
+    op.cost = cost;
+    op.pre_begin = static_cast<std::uint32_t>(out_.literals.size());
+    out_.literals.insert(out_.literals.end(), pre_.begin(), pre_.end());
+    op.pre_end = static_cast<std::uint32_t>(out_.literals.size());
+    op.add_begin = static_cast<std::uint32_t>(out_.lists.size());
+    out_.lists.insert(out_.lists.end(), uadd_.begin(), uadd_.end());
+    op.add_end = op.del_begin = static_cast<std::uint32_t>(out_.lists.size());
+    out_.lists.insert(out_.lists.end(), udel_.begin(), udel_.end());
+    op.del_end = static_cast<std::uint32_t>(out_.lists.size());
+    op.effects_begin = static_cast<std::uint32_t>(out_.effects.size());
+    for (const TempEffect& c : canonical_) {
+      GroundTask::Effect e{};
+      e.cond_begin = static_cast<std::uint32_t>(out_.literals.size());
+      out_.literals.insert(out_.literals.end(), effect_lits_.begin() + c.cond_begin, effect_lits_.begin() + c.cond_end);
+      e.cond_end = static_cast<std::uint32_t>(out_.literals.size());
+      e.add_begin = static_cast<std::uint32_t>(out_.lists.size());
+      out_.lists.insert(out_.lists.end(), effect_facts_.begin() + c.add_begin, effect_facts_.begin() + c.add_end);
+      e.add_end = e.del_begin = static_cast<std::uint32_t>(out_.lists.size());
+      out_.lists.insert(out_.lists.end(), effect_facts_.begin() + c.del_begin, effect_facts_.begin() + c.del_end);
+      e.del_end = static_cast<std::uint32_t>(out_.lists.size());
+      out_.effects.push_back(e);
+    }
+    op.effects_end = static_cast<std::uint32_t>(out_.effects.size());
+    out_.operators.push_back(op);
+  }
+
+  std::uint64_t action_name_id(std::uint32_t action_id) {
+    auto [it, inserted] = action_names_.try_emplace(lifted_.actions[action_id].name, action_names_.size());
+    return it->second;
+  }
+
+  bool equal_to_stored(std::uint32_t other, std::uint32_t action_id, std::int64_t cost) const {
+    const GroundTask::Operator& o = out_.operators[other];
+    if (o.cost != cost || lifted_.actions[o.action].name != lifted_.actions[action_id].name) return false;
+    auto same = [](auto first, auto last, const auto& v) {
+      return static_cast<std::size_t>(last - first) == v.size() && std::equal(first, last, v.begin());
+    };
+    const auto lits = out_.literals.begin();
+    const auto lists = out_.lists.begin();
+    if (!same(lits + o.pre_begin, lits + o.pre_end, pre_)) return false;
+    if (!same(lists + o.add_begin, lists + o.add_end, uadd_)) return false;
+    if (!same(lists + o.del_begin, lists + o.del_end, udel_)) return false;
+    if (o.effects_end - o.effects_begin != canonical_.size()) return false;
+    for (std::size_t k = 0; k < canonical_.size(); ++k) {
+      const GroundTask::Effect& e = out_.effects[o.effects_begin + k];
+      const TempEffect& c = canonical_[k];
+      if (!std::equal(lits + e.cond_begin, lits + e.cond_end, effect_lits_.begin() + c.cond_begin,
+                      effect_lits_.begin() + c.cond_end))
+        return false;
+      if (!std::equal(lists + e.add_begin, lists + e.add_end, effect_facts_.begin() + c.add_begin,
+                      effect_facts_.begin() + c.add_end))
+        return false;
+      if (!std::equal(lists + e.del_begin, lists + e.del_end, effect_facts_.begin() + c.del_begin,
+                      effect_facts_.begin() + c.del_end))
+        return false;
+    }
+    return true;
+  }
+
+  // ---- initial state and goal ---------------------------------------------------------------------------
+  void ground_initial_and_goal() {
+    for (const LiftedAtom& a : lifted_.init) {
+      if (lifted_.predicates[a.predicate].kind != PredicateKind::fluent) continue;
+      const std::uint32_t atom = find_atom(a, nullptr);
+      if (atom != AtomTable::npos && status_[atom] < always_false) out_.initial.push_back(status_[atom]);
+    }
+    std::sort(out_.initial.begin(), out_.initial.end());
+    out_.initial.erase(std::unique(out_.initial.begin(), out_.initial.end()), out_.initial.end());
+    for (const LiftedLiteral& l : lifted_.goal) {
+      std::uint32_t atom = 0;
+      const Truth t = evaluate(l, nullptr, atom);
+      if (t == Truth::fails) out_.goal_impossible = true;
+      if (t == Truth::fact) out_.goal.push_back(Literal{status_[atom], l.positive});
+    }
+    sort_unique(out_.goal, 0, literal_less);
+    for (std::size_t k = 1; k < out_.goal.size(); ++k)
+      if (out_.goal[k].fact == out_.goal[k - 1].fact) out_.goal_impossible = true;
+  }
+
+  const LiftedTask& lifted_;
+  AtomTable& table_;
+  InstantiateOptions options_;
+  Datalog datalog_;
+  GroundTask out_;
+  std::uint32_t object_type_ = UINT32_MAX;
+  std::vector<std::uint32_t> action_predicate_;
+  std::vector<std::uint32_t> axiom_predicate_;
+  std::vector<ActionPlans> action_plans_;
+  std::vector<Rule> effect_rules_;
+  std::vector<std::uint32_t> status_;  // by atom: fact id, static_true or always_false
+  bool derived_decided_ = false;
+  std::vector<std::uint32_t> scratch_;
+  std::unordered_map<std::string, std::uint64_t> action_names_;
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> seen_operators_;
+  // scratch buffers of the operator being built
+  std::vector<Literal> pre_;
+  std::vector<FactId> uadd_, udel_;
+  std::vector<Literal> tlits_;
+  std::vector<FactId> tfacts_;
+  std::vector<TempEffect> teffects_;
+  std::vector<Literal> effect_lits_;
+  std::vector<FactId> effect_facts_;
+  std::vector<TempEffect> canonical_;
+};
+
+}  // namespace
+
+GroundTask instantiate(const LiftedTask& lifted, AtomTable& table, const InstantiateOptions& options) {
+  return Instantiator(lifted, table, options).run();
+}
+
+}  // namespace artiplan::task::detail
