@@ -17,6 +17,12 @@ struct DecodedProblem {
   std::size_t joints = 0;
   std::vector<double> initial_absolute;  ///< degrees, l1..ln
   std::vector<double> goal_absolute;     ///< degrees, l1..ln (a joint the goal leaves free keeps its initial value)
+
+  // ---- additions by the articulated module: the problem's object names, so that plans can be read back.
+  // Left empty (a hand-made DecodedProblem), the generator's names l0..ln, j1..jn, d0, dδ, ... are assumed.
+  std::vector<std::string> link_names;   ///< l0 (the hidden link) .. ln
+  std::vector<std::string> joint_names;  ///< j1 .. jn
+  std::vector<std::string> angle_names;  ///< angle_names[k] is the object for k·δ degrees
 };
 
 /// Recognises an articulated-object problem of either model; throws std::invalid_argument saying why not.
@@ -41,5 +47,12 @@ std::vector<DecodedStep> decode_plan(const DecodedProblem& problem, const std::v
 /// relative angle.
 std::size_t optimal_plan_length(const std::vector<double>& initial_absolute, const std::vector<double>& goal_absolute,
                                 int granularity_deg);
+
+// ---- additions by the articulated module -------------------------------------------------------
+
+/// The configuration a planner state describes: `atoms` are ground atoms as printed, "(angle-joint d90 j1)"
+/// (other atoms are ignored). Returns the absolute orientations of l1..ln in degrees; throws
+/// std::invalid_argument when a joint has no angle, or two.
+std::vector<double> decode_state(const DecodedProblem& problem, const std::vector<std::string>& atoms);
 
 }  // namespace artiplan::articulated
