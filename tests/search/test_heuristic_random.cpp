@@ -223,9 +223,9 @@ void check_task(std::uint32_t seed, bool unit_costs, int& solvable_states) {
       EXPECT_EQ(cost, infinite);
       continue;
     }
-    // hFF is the cost of a relaxed plan (each operator once): every LM-cut landmark hits it, so the sum of the
-    // cuts is at most hFF; LM-cut reports max(cuts, hmax), and hmax may exceed hFF with conditional effects.
-    EXPECT_LE(value["lmcut"], std::max(value["ff"], value["max"]));
+    // hFF is the cost of a valid (layered) relaxed plan, so it bounds h+ and thus hmax and LM-cut from above.
+    EXPECT_LE(value["lmcut"], value["ff"]);
+    EXPECT_LE(value["max"], value["ff"]);
     EXPECT_LE(value["max"], value["lmcut"]);
     EXPECT_LE(value["max"], value["add"]);
     EXPECT_EQ(value["ff"] == 0, value["max"] == 0);

@@ -119,8 +119,9 @@ TEST(HeuristicValues, FFPreferredOperatorsAndRelaxedPlanFacts) {
 }
 
 // One operator (cost 1): pre p, add q, and (when q) add g. Reaching g needs it twice (h* = 2).
-// hmax: q 1, g max(0, 1) + 1 = 2; hadd also 2. hFF counts the operator once: 1. LM-cut: the first cut is
-// {o} (the effect rule's pcf is q) at cost 1, after which o is free: 1, so the reported value is max(hmax, LM-cut).
+// hmax: q 1, g max(0, 1) + 1 = 2; hadd also 2. hFF's layered plan uses o at level 1 (q) and level 2 (g): 2.
+// LM-cut: the first cut is {o} (the effect rule's pcf is q) at cost 1, after which o is free: 1, so the reported
+// value is max(hmax, cuts) = 2.
 TEST(HeuristicValues, ConditionalEffectNeedingTwoApplications) {
   TaskBuilder builder;
   const FactId p = builder.add_fact("p");
@@ -132,7 +133,7 @@ TEST(HeuristicValues, ConditionalEffectNeedingTwoApplications) {
   const Task task = builder.finish();
   EXPECT_EQ(eval("max", task, {p}), 2);
   EXPECT_EQ(eval("add", task, {p}), 2);
-  EXPECT_EQ(eval("ff", task, {p}), 1);
+  EXPECT_EQ(eval("ff", task, {p}), 2);
   EXPECT_EQ(eval("lmcut", task, {p}), 2);
   EXPECT_EQ(eval("max", task, {p, q}), 1);
   EXPECT_EQ(eval("lmcut", task, {p, q}), 1);

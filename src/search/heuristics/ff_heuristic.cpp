@@ -1,6 +1,10 @@
-// hFF: a relaxed plan extracted from the hadd best supporters, its cost counting each operator once however
-// many of its rules (unconditional part, conditional effects) the plan uses. Also reports preferred operators
-// and the facts the relaxed plan adds.
+// hFF: a relaxed plan extracted from the hadd best supporters. With conditional effects one operator may have to
+// be applied several times even in the relaxation (an effect whose condition another of its effects makes
+// true), so the plan is layered: a rule's level is one more than the deepest level among the rules that
+// support its preconditions, and an operator costs once per distinct level at which the plan uses it. Applying
+// the operators level by level is a valid relaxed plan, so the value is that plan's cost (without conditional
+// effects: the usual count of distinct operators). Also reports preferred operators and the facts the relaxed
+// plan adds.
 
 #include <algorithm>
 
@@ -20,9 +24,15 @@ class FFHeuristic final : public RelaxationHeuristic {
         operator_marked_(relaxed_.num_operators()),
         preferred_marked_(relaxed_.num_operators()),
         fact_added_(relaxed_.num_facts()),
-        token_fireable_(relaxed_.num_props()) {
+        token_fireable_(relaxed_.num_props()),
+        chosen_(relaxed_.num_props(), no_id),
+        level_(relaxed_.num_props(), 0) {
+    applications_.reserve(relaxed_.num_rules());
     fireable_tokens_.reserve(relaxed_.num_props());
-    open_.reserve(relaxed_.num_props());
+    // The level walk may push a proposition once per planned rule that needs it.
+    std::size_t precondition_entries = 0;
+    for (std::uint32_t count : relaxed_.precondition_counts()) precondition_entries += count;
+    open_.reserve(relaxed_.num_props() + precondition_entries);
     marked_props_.reserve(relaxed_.num_props());
     plan_rules_.reserve(relaxed_.num_rules());
     plan_operators_.reserve(relaxed_.num_operators());
@@ -45,25 +55,109 @@ class FFHeuristic final : public RelaxationHeuristic {
  private:
   // Walks back from the goal through best supporters; every rule met is in the relaxed plan.
   std::int64_t extract_plan() {
-    std::int64_t cost = 0;
-    const std::span<const std::int64_t> costs = relaxed_.operator_costs();
     mark_prop(relaxed_.goal_prop());
     while (!open_.empty()) {
       const PropId p = open_.back();
       open_.pop_back();
-      const RuleId r = exploration_.supporter(p);
+      const RuleId r = choose_supporter(p);
+      chosen_[p] = r;
       if (r == no_id || rule_marked_[r]) continue;  // holds in the state, or its supporter is already planned
       rule_marked_[r] = 1;
       plan_rules_.push_back(r);
-      const std::uint32_t owner = relaxed_.owner(r);
-      if (owner != no_id && !operator_marked_[owner]) {
-        operator_marked_[owner] = 1;
-        plan_operators_.push_back(owner);
-        cost += costs[owner];
+      const std::uint32_t op = operator_behind(r);
+      if (op != no_id && !operator_marked_[op]) {
+        operator_marked_[op] = 1;
+        plan_operators_.push_back(op);
       }
-      for (PropId q : relaxed_.preconditions(r)) mark_prop(q);
+      const auto pre = relaxed_.preconditions(r);
+      for (auto q = pre.rbegin(); q != pre.rend(); ++q) mark_prop(*q);  // depth first, in precondition order
     }
+    return layered_cost();
+  }
+
+  [[nodiscard]] bool is_token_rule(RuleId r) const {
+    const auto eff = relaxed_.effects(r);
+    return eff.size() == 1 && relaxed_.is_token(eff[0]);
+  }
+
+  // A token rule only says that the operator's precondition holds: it is no application of its own.
+  [[nodiscard]] std::int32_t rule_level(RuleId r) const {
+    std::int32_t level = 0;
+    for (PropId q : relaxed_.preconditions(r)) level = std::max(level, level_[q]);
+    return is_token_rule(r) ? level : level + 1;
+  }
+
+  // Levels of the marked propositions in dependency order (iteratively: chains can be long), then one
+  // application per (operator, level) of the planned rules that apply an operator.
+  std::int64_t layered_cost() {
+    constexpr std::int32_t unknown = -1, visiting = -2;
+    for (PropId p : marked_props_) level_[p] = unknown;
+    for (PropId root : marked_props_) {
+      if (level_[root] != unknown) continue;
+      open_.push_back(root);
+      while (!open_.empty()) {
+        const PropId p = open_.back();
+        const RuleId r = chosen_[p];
+        if (r == no_id) {
+          level_[p] = 0;
+          open_.pop_back();
+        } else if (level_[p] == unknown) {
+          level_[p] = visiting;
+          for (PropId q : relaxed_.preconditions(r))
+            if (level_[q] == unknown) open_.push_back(q);
+        } else {
+          if (level_[p] == visiting) {
+            for (PropId q : relaxed_.preconditions(r))
+              if (level_[q] < 0) level_[q] = 0;  // a 0-cost cycle: cut it
+            level_[p] = rule_level(r);
+          }
+          open_.pop_back();
+        }
+      }
+    }
+    applications_.clear();
+    for (RuleId r : plan_rules_) {
+      if (is_token_rule(r)) continue;
+      const std::uint32_t op = operator_behind(r);
+      if (op != no_id) applications_.push_back({op, rule_level(r)});
+    }
+    std::sort(applications_.begin(), applications_.end());
+    const auto end = std::unique(applications_.begin(), applications_.end());
+    std::int64_t cost = 0;
+    const std::span<const std::int64_t> costs = relaxed_.operator_costs();
+    for (auto a = applications_.begin(); a != end; ++a) cost += costs[a->first];
     return cost;
+  }
+
+  // The operator a rule commits the plan to: its owner, or for a shared effect rule its token's supporter.
+  [[nodiscard]] std::uint32_t operator_behind(RuleId r) const {
+    if (relaxed_.owner(r) != no_id) return relaxed_.owner(r);
+    for (PropId q : relaxed_.preconditions(r)) {
+      if (!relaxed_.is_token(q)) continue;
+      const RuleId token_rule = exploration_.supporter(q);
+      return token_rule == no_id ? no_id : relaxed_.owner(token_rule);
+    }
+    return no_id;
+  }
+
+  // Among p's best supporters (equal hadd cost), one whose operator the plan already has: conditional effects
+  // of an operator chosen for one subgoal then serve the others for free.
+  [[nodiscard]] RuleId choose_supporter(PropId p) const {
+    const RuleId best = exploration_.supporter(p);
+    if (best == no_id || relaxed_.cost_operator(best) == no_id) return best;
+    const std::uint32_t best_op = operator_behind(best);
+    if (best_op != no_id && operator_marked_[best_op]) return best;
+    const std::span<const std::int64_t> costs = relaxed_.operator_costs();
+    for (RuleId r : relaxed_.achievers(p)) {
+      if (r == best || !exploration_.fired(r) || exploration_.reach_cost(r, costs) != exploration_.cost(p)) continue;
+      // Only rules whose preconditions are strictly cheaper than p: the supporters then stay acyclic.
+      const auto pre = relaxed_.preconditions(r);
+      if (!std::all_of(pre.begin(), pre.end(), [&](PropId q) { return exploration_.cost(q) < exploration_.cost(p); }))
+        continue;
+      const std::uint32_t op = operator_behind(r);
+      if (op != no_id && operator_marked_[op]) return r;
+    }
+    return best;
   }
 
   void mark_prop(PropId p) {
@@ -141,6 +235,9 @@ class FFHeuristic final : public RelaxationHeuristic {
   std::vector<task::FactId> plan_facts_;
   std::vector<std::uint8_t> token_fireable_;
   std::vector<PropId> fireable_tokens_;
+  std::vector<RuleId> chosen_;       // the supporter extraction chose, per marked proposition
+  std::vector<std::int32_t> level_;  // relaxed plan level, per marked proposition
+  std::vector<std::pair<std::uint32_t, std::int32_t>> applications_;  // (operator, level)
 };
 
 }  // namespace

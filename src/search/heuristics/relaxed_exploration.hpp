@@ -33,6 +33,10 @@ class RelaxedExploration {
   [[nodiscard]] RuleId supporter(PropId p) const { return props_[p].supporter; }
   /// Whether every precondition of rule r was reached during the last run.
   [[nodiscard]] bool fired(RuleId r) const { return rules_[r].remaining == 0; }
+  /// The cost at which r reaches its effects (valid when fired(r)).
+  [[nodiscard]] std::int64_t reach_cost(RuleId r, std::span<const std::int64_t> operator_costs) const {
+    return rules_[r].value + rule_cost(r, operator_costs);
+  }
   /// With Combine::max, a precondition of r of maximal cost (valid when fired(r)).
   [[nodiscard]] PropId pcf(RuleId r) const { return rules_[r].pcf; }
   /// The rule's cost under the costs of the last run.
