@@ -26,7 +26,9 @@ using artiplan::task::TaskBuilder;
 using State = std::uint32_t;  // a bit per fact; the random tasks have at most 32 facts
 constexpr std::int64_t infinite = Heuristic::dead_end;
 
-bool holds(State s, const Literal& l) { return (((s >> l.fact) & 1U) != 0) == l.positive; }
+bool holds(State s, const Literal& l) {
+  return (((s >> l.fact) & 1U) != 0) == l.positive;
+}
 bool holds_all(State s, std::span<const Literal> literals) {
   return std::all_of(literals.begin(), literals.end(), [s](const Literal& l) { return holds(s, l); });
 }

@@ -20,8 +20,12 @@ using artiplan::task::TaskBuilder;
 
 constexpr std::int64_t dead = Heuristic::dead_end;
 
-Literal pos(FactId f) { return {f, true}; }
-Literal neg(FactId f) { return {f, false}; }
+Literal pos(FactId f) {
+  return {f, true};
+}
+Literal neg(FactId f) {
+  return {f, false};
+}
 
 struct Op {
   std::vector<Literal> pre;

@@ -39,7 +39,8 @@ ArticulatedTask make_conditional_task(std::uint32_t joints, std::uint32_t orient
     for (std::uint32_t j = 0; j < joints; ++j) {
       for (std::uint32_t link = 0; link < 2; ++link) {  // either link of the joint: the same physical rotation
         for (std::uint32_t a = 0; a < orientations; ++a) {
-          const std::uint32_t next = (a + orientations + static_cast<std::uint32_t>(step + orientations)) % orientations;
+          const std::uint32_t next =
+              (a + orientations + static_cast<std::uint32_t>(step + orientations)) % orientations;
           b.begin_operator(step > 0 ? "increase-angle" : "decrease-angle",
                            {"l" + std::to_string(j + link), "j" + std::to_string(j + 1)}, 1);
           b.add_precondition({angle[j][a], true});
@@ -91,20 +92,32 @@ void evaluate(benchmark::State& bench, const std::string& name) {
   benchmark::DoNotOptimize(sum);
   bench.counters["evals/s"] = benchmark::Counter(static_cast<double>(bench.iterations()), benchmark::Counter::kIsRate);
   bench.counters["effects"] = static_cast<double>(t.task.num_conditional_effects());
-  bench.counters["h(init)"] = static_cast<double>(artiplan::search::make_heuristic(name, t.task, true)
-                                                      ->evaluate(t.sample_states[0]));
+  bench.counters["h(init)"] =
+      static_cast<double>(artiplan::search::make_heuristic(name, t.task, true)->evaluate(t.sample_states[0]));
 }
 
 void grid(benchmark::internal::Benchmark* b) {
   b->Args({10, 4})->Args({20, 12})->Args({50, 12})->Unit(benchmark::kMicrosecond);
 }
 
-void BM_blind(benchmark::State& s) { evaluate(s, "blind"); }
-void BM_goalcount(benchmark::State& s) { evaluate(s, "goalcount"); }
-void BM_max(benchmark::State& s) { evaluate(s, "max"); }
-void BM_add(benchmark::State& s) { evaluate(s, "add"); }
-void BM_ff(benchmark::State& s) { evaluate(s, "ff"); }
-void BM_lmcut(benchmark::State& s) { evaluate(s, "lmcut"); }
+void BM_blind(benchmark::State& s) {
+  evaluate(s, "blind");
+}
+void BM_goalcount(benchmark::State& s) {
+  evaluate(s, "goalcount");
+}
+void BM_max(benchmark::State& s) {
+  evaluate(s, "max");
+}
+void BM_add(benchmark::State& s) {
+  evaluate(s, "add");
+}
+void BM_ff(benchmark::State& s) {
+  evaluate(s, "ff");
+}
+void BM_lmcut(benchmark::State& s) {
+  evaluate(s, "lmcut");
+}
 BENCHMARK(BM_blind)->Apply(grid);
 BENCHMARK(BM_goalcount)->Apply(grid);
 BENCHMARK(BM_max)->Apply(grid);

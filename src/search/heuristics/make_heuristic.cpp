@@ -14,6 +14,8 @@ std::unique_ptr<Heuristic> make_heuristic(const std::string& name, const task::T
   return nullptr;
 }
 
-std::vector<std::string> heuristic_names() { return {"ff", "add", "max", "lmcut", "goalcount", "blind"}; }
+std::vector<std::string> heuristic_names() {
+  return {"ff", "add", "max", "lmcut", "goalcount", "blind"};
+}
 
 }  // namespace artiplan::search

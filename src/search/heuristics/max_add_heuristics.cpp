@@ -10,7 +10,8 @@ namespace {
 template <Combine combine>
 class CostExplorationHeuristic final : public RelaxationHeuristic {
  public:
-  CostExplorationHeuristic(const task::Task& task, bool unit_costs) : RelaxationHeuristic(task, unit_costs, /*share_effects=*/true) {}
+  CostExplorationHeuristic(const task::Task& task, bool unit_costs)
+      : RelaxationHeuristic(task, unit_costs, /*share_effects=*/true) {}
 
   std::int64_t evaluate(std::span<const task::FactId> true_facts) override {
     load_state(true_facts);

@@ -18,7 +18,9 @@ class RelaxationHeuristic : public Heuristic {
   }
 
   /// Fills holding_ with the propositions true in the state.
-  void load_state(std::span<const task::FactId> true_facts) { relaxed_.holding_props(true_facts, fact_marks_, holding_); }
+  void load_state(std::span<const task::FactId> true_facts) {
+    relaxed_.holding_props(true_facts, fact_marks_, holding_);
+  }
 
   RelaxedTask relaxed_;
   RelaxedExploration exploration_;

@@ -14,8 +14,8 @@ std::int64_t RelaxedExploration::run(std::span<const PropId> holding, std::span<
 }
 
 template <Combine combine>
-std::int64_t RelaxedExploration::explore(std::span<const PropId> holding,
-                                         std::span<const std::int64_t> operator_costs, bool stop_at_goal) {
+std::int64_t RelaxedExploration::explore(std::span<const PropId> holding, std::span<const std::int64_t> operator_costs,
+                                         bool stop_at_goal) {
   std::fill(props_.begin(), props_.end(), PropState{unreached, no_id});
   const std::span<const std::uint32_t> counts = task_.precondition_counts();
   for (std::size_t r = 0; r < rules_.size(); ++r) rules_[r] = RuleState{counts[r], no_id, 0};

@@ -20,8 +20,7 @@ std::uint32_t narrow(std::size_t value) {
 
 }  // namespace
 
-RelaxedTask::RelaxedTask(const task::Task& task, bool unit_costs, bool share_effects)
-    : num_facts_(task.num_facts()) {
+RelaxedTask::RelaxedTask(const task::Task& task, bool unit_costs, bool share_effects) : num_facts_(task.num_facts()) {
   const std::size_t num_ops = task.num_operators();
 
   // Which facts occur negatively (outside derived ones) decides which neg/none propositions exist.

@@ -12,7 +12,8 @@ namespace {
 // Counts the goal literals that the state violates, with a reusable fact mark array.
 class GoalChecker {
  public:
-  explicit GoalChecker(const task::Task& task) : goal_(task.goal().begin(), task.goal().end()), marks_(task.num_facts()) {}
+  explicit GoalChecker(const task::Task& task)
+      : goal_(task.goal().begin(), task.goal().end()), marks_(task.num_facts()) {}
 
   std::int64_t unsatisfied(std::span<const task::FactId> true_facts) {
     for (task::FactId f : true_facts) marks_[f] = 1;
@@ -62,6 +63,8 @@ class GoalCountHeuristic final : public Heuristic {
 std::unique_ptr<Heuristic> make_blind(const task::Task& task, bool unit_costs) {
   return std::make_unique<BlindHeuristic>(task, unit_costs);
 }
-std::unique_ptr<Heuristic> make_goalcount(const task::Task& task) { return std::make_unique<GoalCountHeuristic>(task); }
+std::unique_ptr<Heuristic> make_goalcount(const task::Task& task) {
+  return std::make_unique<GoalCountHeuristic>(task);
+}
 
 }  // namespace artiplan::search::heuristics
