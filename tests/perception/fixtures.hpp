@@ -1,0 +1,27 @@
+#pragma once
+// Shared fixtures of the perception tests: the bundled object and camera files, and small rendered scenes.
+
+#include <string>
+#include <vector>
+
+#include "artiplan/articulated/object_file.hpp"
+#include "artiplan/perception/camera.hpp"
+#include "artiplan/perception/render.hpp"
+
+namespace artiplan::perception::testing {
+
+inline std::string data_path(const std::string& name) { return std::string(ARTIPLAN_TEST_DATA_DIR) + "/perception/" + name; }
+
+/// Three 20 cm links with 5 cm tags seen by a 320×240 camera 0.7 m above the table.
+inline articulated::ObjectDescription three_links() { return articulated::load_object_description(data_path("three_links.json")); }
+inline CameraDescription small_camera() { return load_camera_description(data_path("camera_small.json")); }
+
+inline RenderOptions quick_render(double noise = 2.0, std::uint64_t seed = 7) {
+  RenderOptions options;
+  options.noise_sigma = noise;
+  options.seed = seed;
+  options.supersampling = 2;
+  return options;
+}
+
+}  // namespace artiplan::perception::testing
