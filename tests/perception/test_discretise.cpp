@@ -39,3 +39,30 @@ TEST(Discretise, DefaultToleranceIsAQuarterStepCappedAtTen) {
 
 }  // namespace
 }  // namespace artiplan::perception
+
+#include "artiplan/perception/noise_study.hpp"
+
+namespace artiplan::perception {
+namespace {
+
+TEST(NoiseStudy, NoNoiseNoError) {
+  const ReadingErrorRates r = reading_error_rates(10, 30, 0.0, 200, 1);
+  EXPECT_EQ(r.conditional, 0);
+  EXPECT_EQ(r.basic_from_tags, 0);
+  EXPECT_EQ(r.basic_forward, 0);
+}
+
+TEST(NoiseStudy, RelativeReadingsFailMoreAndWorsenWithLinks) {
+  // σ = 5°, δ = 30°: per reading P(|e| > 15°) ≈ 0.27 %; differences of two tags ≈ 3.4 %.
+  const ReadingErrorRates few = reading_error_rates(2, 30, 5.0, 4000, 9);
+  const ReadingErrorRates many = reading_error_rates(12, 30, 5.0, 4000, 9);
+  EXPECT_LT(few.conditional, 0.02);
+  EXPECT_GT(many.basic_from_tags, many.conditional * 3);
+  EXPECT_GT(many.basic_forward, many.basic_from_tags);
+  EXPECT_GT(many.basic_forward, few.basic_forward * 2);
+  EXPECT_NEAR(many.basic_from_tags, 1 - std::pow(1 - 0.0339, 12), 0.06);
+  EXPECT_EQ(reading_error_rates(12, 30, 5.0, 4000, 9).conditional, many.conditional);  // deterministic
+}
+
+}  // namespace
+}  // namespace artiplan::perception

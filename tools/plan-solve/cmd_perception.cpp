@@ -70,8 +70,6 @@ int run_perceive(PerceiveArguments& a) {
     const perception::Perception initial = perception::perceive(perception::load_image(a.image), object, camera,
                                                                 a.options);
     print_issues(initial.issues, a.image + ": ");
-    std::istringstream table(perception::format_link_table(initial));
-    for (std::string line; std::getline(table, line);) std::cout << "; " << line << "\n";
     if (!a.goal_image.empty()) {
       stage = a.goal_image + ": ";
       const perception::Perception target = perception::perceive(perception::load_image(a.goal_image), object, camera,
@@ -82,9 +80,11 @@ int run_perceive(PerceiveArguments& a) {
     if (goal.empty()) goal = initial.configuration_steps;
     const std::string problem = perception::perceived_problem(initial, goal, a.name);
     if (a.output.empty()) {
-      std::cout << problem;
+      std::cout << problem;  // its header comment holds the link table
     } else {
       write_file(a.output, problem);
+      std::istringstream table(perception::format_link_table(initial));
+      for (std::string line; std::getline(table, line);) std::cout << "; " << line << "\n";
       std::cout << "; wrote " << a.output << "\n";
     }
   } catch (const perception::PerceptionError& e) {
