@@ -86,6 +86,11 @@ endif()
 # ---- installation and the find_package(artiplan) package --------------------------------------
 install(DIRECTORY include/artiplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY domains/ DESTINATION ${CMAKE_INSTALL_DATADIR}/artiplan/domains)
+foreach(data_dir robots data)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${data_dir})
+    install(DIRECTORY ${data_dir}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/artiplan/${data_dir})
+  endif()
+endforeach()
 install(EXPORT artiplanTargets NAMESPACE artiplan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/artiplan)
 configure_package_config_file(cmake/artiplanConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/artiplanConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/artiplan)

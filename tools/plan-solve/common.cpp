@@ -17,6 +17,13 @@ std::string domains_directory() {
   return ARTIPLAN_INSTALLED_DOMAINS;
 }
 
+std::string bundled_directory(const std::string& name) {
+  namespace fs = std::filesystem;
+  const fs::path source = fs::path(ARTIPLAN_SOURCE_DOMAINS).parent_path() / name;
+  if (fs::is_directory(source)) return source.string();
+  return (fs::path(ARTIPLAN_INSTALLED_DOMAINS).parent_path() / name).string();
+}
+
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + path + ": " + std::strerror(errno));

@@ -33,8 +33,10 @@ struct Command {
   Registration registration;
 };
 
-/// Directory of the bundled domains (domains/ of the source tree, or the installed copy).
+/// Directory of the bundled domains (domains/ of the source tree, or the installed copy; $ARTIPLAN_DOMAINS wins).
 std::string domains_directory();
+/// A bundled data folder ("robots", "data"): in the source tree, or the installed copy under share/artiplan.
+std::string bundled_directory(const std::string& name);
 
 /// Reads a whole file; throws std::runtime_error("cannot read PATH: reason") when it cannot.
 std::string read_file(const std::string& path);

@@ -1,0 +1,104 @@
+#pragma once
+// The robot architecture of the seed paper (Sec. 2.1) as one call: perceive the scene → build the initial state
+// in the chosen model → plan → validate → decode → joint targets → execute a step → perceive again → compare what
+// is seen with what the plan expects → go on if they agree, replan from what is seen if not → until the goal is
+// seen, or abort after a bounded number of replans.
+
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "artiplan/articulated/decoding.hpp"
+#include "artiplan/articulated/object_file.hpp"
+#include "artiplan/perception/perceive.hpp"
+#include "artiplan/pipeline/executor.hpp"
+#include "artiplan/robot/targets.hpp"
+#include "artiplan/search/search.hpp"
+
+namespace artiplan::pipeline {
+
+/// What ends a run early, other than perception errors (perception::PerceptionError propagates as it is).
+class LoopError : public std::runtime_error {
+ public:
+  enum class Kind {
+    bad_input,    ///< inconsistent configuration (goal of the wrong size, granularity, domain file)
+    no_plan,      ///< the planner found no plan (unsolvable, limits, unsupported): see search_status
+    invalid_plan, ///< the validator rejected a plan (a planner bug: never expected)
+    unreachable,  ///< a step of the plan cannot be reached by any arm assignment
+  };
+  LoopError(Kind kind, const std::string& message, search::Status status = search::Status::solved)
+      : std::runtime_error(message), kind_(kind), search_status_(status) {}
+  [[nodiscard]] Kind kind() const { return kind_; }
+  [[nodiscard]] search::Status search_status() const { return search_status_; }
+
+ private:
+  Kind kind_;
+  search::Status search_status_;
+};
+
+struct LoopConfig {
+  articulated::ObjectDescription object;
+  perception::CameraDescription camera;
+  perception::PerceptionOptions perception;   ///< model and granularity are taken from here
+  std::vector<int> goal_steps;                ///< absolute orientations of l1..ln in steps of δ
+  robot::Scene scene;
+  std::vector<robot::Arm> arms;               ///< from robot::make_arms
+  robot::TargetOptions targets;
+  search::SearchOptions search;
+  std::string domains_directory;              ///< where domains/articulated/*.pddl are
+  std::size_t max_replans = 3;
+  std::size_t max_steps = 1000;               ///< executed steps, all plans together (a safety net)
+};
+
+/// One plan made during the run (the first, then one per replan).
+struct PlanRecord {
+  std::size_t replan = 0;                     ///< 0 for the first plan
+  std::vector<int> from_steps;                ///< the perceived configuration it starts from (absolute steps)
+  std::string problem_pddl;
+  std::string plan_ipc;
+  std::vector<articulated::DecodedStep> steps;
+  robot::TargetsResult targets;
+  std::size_t optimal_length = 0;
+  std::string engine;
+  search::Statistics statistics;
+};
+
+/// One executed step, as the execution log records it.
+struct LogEntry {
+  std::size_t step = 0;                       ///< executed steps so far, from 1
+  std::size_t plan = 0;                       ///< index into LoopResult::plans
+  std::string action;                         ///< "(increase-angle l1 l2 j2 d0 d90)"
+  std::vector<int> expected_steps;            ///< what the plan expects after the step
+  std::vector<int> perceived_steps;           ///< what the camera shows after it
+  bool agrees = true;
+  bool replanned = false;                     ///< a replan followed this step
+};
+
+struct LoopResult {
+  bool goal_reached = false;
+  std::string reason;                         ///< why not, when not
+  std::size_t replans = 0;
+  std::vector<int> initial_steps;             ///< perceived at the start
+  std::vector<int> final_steps;               ///< perceived at the end
+  std::vector<PlanRecord> plans;
+  std::vector<LogEntry> log;
+};
+
+/// Progress of a run (all calls on the caller's thread; the default does nothing).
+class LoopObserver {
+ public:
+  virtual ~LoopObserver() = default;
+  virtual void on_perceived(const perception::Perception& /*perception*/, std::size_t /*after_step*/) {}
+  virtual void on_plan(const PlanRecord& /*plan*/) {}
+  virtual void on_step(const LogEntry& /*entry*/) {}
+};
+
+/// Runs the loop with `executor` until the goal is seen or the run is aborted (goal_reached false, with the
+/// reason). Throws perception::PerceptionError when an image cannot be read, LoopError for the rest.
+LoopResult run_loop(const LoopConfig& config, Executor& executor, LoopObserver* observer = nullptr);
+
+/// Absolute orientations in degrees → steps of δ (nearest multiple, wrapped to [0, 360/δ)).
+std::vector<int> to_steps(const std::vector<double>& absolute_deg, int granularity_deg);
+
+}  // namespace artiplan::pipeline

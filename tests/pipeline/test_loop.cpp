@@ -1,0 +1,136 @@
+// End to end: rendered scenes → perception → plan → validation → targets → simulated execution → replanning.
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "artiplan/articulated/object_file.hpp"
+#include "artiplan/perception/camera.hpp"
+#include "artiplan/perception/render.hpp"
+#include "artiplan/pipeline/executor.hpp"
+#include "artiplan/pipeline/loop.hpp"
+#include "artiplan/pipeline/storyboard.hpp"
+#include "artiplan/robot/scene.hpp"
+#include "artiplan/robot/urdf.hpp"
+
+namespace artiplan::pipeline {
+namespace {
+
+const std::string source = ARTIPLAN_SOURCE_DIR;
+
+LoopConfig three_link_config(articulated::Model model) {
+  LoopConfig config;
+  config.object = articulated::load_object_description(source + "/tests/data/perception/three_links.json");
+  config.camera = perception::load_camera_description(source + "/tests/data/perception/camera_small.json");
+  config.perception.model = model;
+  config.perception.granularity_deg = 90;
+  config.arms = robot::make_arms(robot::RobotModel::from_file(source + "/robots/baxter.urdf"), config.scene);
+  config.domains_directory = source + "/domains";
+  config.search.limits.time_seconds = 20;
+  return config;
+}
+
+TEST(Loop, ReachesTheGoalWithoutReplanningWhenNothingDisturbs) {
+  for (articulated::Model model : {articulated::Model::basic, articulated::Model::conditional}) {
+    LoopConfig config = three_link_config(model);
+    config.goal_steps = {1, 1, 0};  // 90, 90, 0
+    SimulatedExecutor executor(config.object, config.camera, {0, 0, 0});
+    const LoopResult result = run_loop(config, executor);
+    EXPECT_TRUE(result.goal_reached) << result.reason;
+    EXPECT_EQ(result.replans, 0U);
+    ASSERT_EQ(result.plans.size(), 1U);
+    EXPECT_EQ(result.plans[0].steps.size(), result.plans[0].optimal_length);
+    EXPECT_EQ(result.initial_steps, (std::vector<int>{0, 0, 0}));
+    EXPECT_EQ(result.final_steps, config.goal_steps);
+    for (const LogEntry& e : result.log) EXPECT_TRUE(e.agrees);
+    // The world really is at the goal.
+    const std::vector<int> world = to_steps(executor.world(), 90);
+    EXPECT_EQ(world, config.goal_steps);
+    EXPECT_TRUE(result.plans[0].targets.feasible());
+  }
+}
+
+TEST(Loop, NoticesADisturbanceReplansAndReachesTheGoal) {
+  LoopConfig config = three_link_config(articulated::Model::conditional);
+  config.goal_steps = {1, 2, 1};  // 90, 180, 90
+  SimulatorOptions simulator;
+  simulator.disturbances.push_back({1, 3, -90});  // after the first step, l3 is knocked back by 90°
+  SimulatedExecutor executor(config.object, config.camera, {0, 0, 0}, simulator);
+  const LoopResult result = run_loop(config, executor);
+  EXPECT_TRUE(result.goal_reached) << result.reason;
+  EXPECT_GE(result.replans, 1U);
+  ASSERT_GE(result.plans.size(), 2U);
+  ASSERT_FALSE(result.log.empty());
+  EXPECT_FALSE(result.log[0].agrees);
+  EXPECT_TRUE(result.log[0].replanned);
+  EXPECT_EQ(result.plans[1].from_steps, result.log[0].perceived_steps);
+  EXPECT_EQ(to_steps(executor.world(), 90), config.goal_steps);
+}
+
+TEST(Loop, GivesUpAfterTheReplanBudget) {
+  LoopConfig config = three_link_config(articulated::Model::conditional);
+  config.goal_steps = {1, 1, 1};
+  config.max_replans = 0;
+  SimulatorOptions simulator;
+  simulator.disturbances.push_back({1, 1, 180});
+  SimulatedExecutor executor(config.object, config.camera, {0, 0, 0}, simulator);
+  const LoopResult result = run_loop(config, executor);
+  EXPECT_FALSE(result.goal_reached);
+  EXPECT_NE(result.reason.find("replans"), std::string::npos) << result.reason;
+}
+
+TEST(Loop, AnImageWithoutTagsIsAPerceptionError) {
+  LoopConfig config = three_link_config(articulated::Model::conditional);
+  config.goal_steps = {1, 1, 0};
+  SimulatorOptions simulator;
+  simulator.first_image = cv::Mat(config.camera.height, config.camera.width, CV_8UC1, cv::Scalar(128));
+  SimulatedExecutor executor(config.object, config.camera, {0, 0, 0}, simulator);
+  EXPECT_THROW(run_loop(config, executor), perception::PerceptionError);
+}
+
+TEST(Loop, AnObjectOutOfTheArmsReachIsReportedAsUnreachable) {
+  LoopConfig config = three_link_config(articulated::Model::conditional);
+  config.goal_steps = {1, 1, 0};
+  config.scene.table.x = 3.0;  // the table three metres away
+  SimulatedExecutor executor(config.object, config.camera, {0, 0, 0});
+  try {
+    run_loop(config, executor);
+    FAIL() << "expected LoopError";
+  } catch (const LoopError& e) {
+    EXPECT_EQ(e.kind(), LoopError::Kind::unreachable);
+    EXPECT_NE(std::string(e.what()).find("step 1"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Loop, AGoalOfTheWrongSizeIsBadInput) {
+  LoopConfig config = three_link_config(articulated::Model::basic);
+  config.goal_steps = {1, 1};
+  SimulatedExecutor executor(config.object, config.camera, {0, 0, 0});
+  try {
+    run_loop(config, executor);
+    FAIL() << "expected LoopError";
+  } catch (const LoopError& e) {
+    EXPECT_EQ(e.kind(), LoopError::Kind::bad_input);
+  }
+}
+
+TEST(Storyboard, DrawsOnePanelPerStepAndTheEnd) {
+  const articulated::ObjectDescription object =
+      articulated::load_object_description(source + "/tests/data/perception/three_links.json");
+  std::vector<articulated::DecodedStep> steps(2);
+  steps[0].rotation = {2, +1, 90};
+  steps[0].absolute_after = {0, 90, 90};
+  steps[1].rotation = {3, -1, 90};
+  steps[1].absolute_after = {0, 90, 0};
+  const auto panels = plan_panels({0, 0, 0}, steps);
+  ASSERT_EQ(panels.size(), 3U);
+  EXPECT_EQ(panels[0].joint, 2U);
+  EXPECT_EQ(panels[1].absolute_deg, (std::vector<double>{0, 90, 90}));
+  const std::string svg = storyboard_svg(object.object, panels, {0, 90, 0}, "test");
+  EXPECT_EQ(svg.rfind("<svg", 0), 0U);
+  EXPECT_NE(svg.find("step 2: j3 -90"), std::string::npos);
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace artiplan::pipeline

@@ -1,0 +1,322 @@
+// plan-solve run: the whole loop of the seed paper's architecture on the bundled simulator.
+
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "artiplan/articulated/decoding.hpp"
+#include "artiplan/articulated/object_file.hpp"
+#include "artiplan/pddl/diagnostics.hpp"
+#include "artiplan/perception/perceive.hpp"
+#include "artiplan/perception/problem.hpp"
+#include "artiplan/pipeline/executor.hpp"
+#include "artiplan/pipeline/loop.hpp"
+#include "artiplan/pipeline/storyboard.hpp"
+#include "artiplan/robot/scene.hpp"
+#include "artiplan/robot/urdf.hpp"
+#include "commands.hpp"
+
+namespace artiplan::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct RunArguments {
+  std::string image, object, camera, scene, goal_angles, goal_image, model = "conditional", engine = "auto", out = "run";
+  std::string robot;
+  int granularity = 90;
+  double time_limit = 60;
+  std::vector<std::string> disturbances;
+  std::size_t max_replans = 3;
+  double actuation_sigma = 0;
+};
+
+std::vector<double> parse_angles(const std::string& text) {
+  std::vector<double> angles;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    std::size_t used = 0;
+    double value = 0;
+    try {
+      value = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size()) throw std::invalid_argument("not an angle: '" + item + "'");
+    angles.push_back(value);
+  }
+  return angles;
+}
+
+pipeline::Disturbance parse_disturbance(const std::string& text) {
+  // STEP:LINK:DEG
+  const std::size_t a = text.find(':'), b = text.find(':', a == std::string::npos ? a : a + 1);
+  if (a == std::string::npos || b == std::string::npos)
+    throw std::invalid_argument("--disturb wants STEP:LINK:DEG, not '" + text + "'");
+  try {
+    pipeline::Disturbance d;
+    d.after_step = std::stoul(text.substr(0, a));
+    d.link = std::stoul(text.substr(a + 1, b - a - 1));
+    d.degrees = std::stod(text.substr(b + 1));
+    if (d.after_step == 0 || d.link == 0) throw std::invalid_argument("zero");
+    return d;
+  } catch (const std::exception&) {
+    throw std::invalid_argument("--disturb wants STEP:LINK:DEG with STEP, LINK >= 1, not '" + text + "'");
+  }
+}
+
+std::string steps_text(const std::vector<int>& steps, int delta) {
+  std::string text;
+  for (std::size_t i = 0; i < steps.size(); ++i) text += (i ? "," : "") + std::to_string(steps[i] * delta);
+  return text;
+}
+
+json log_line(const pipeline::LogEntry& e, int delta) {
+  auto degrees = [delta](const std::vector<int>& steps) {
+    json a = json::array();
+    for (int s : steps) a.push_back(s * delta);
+    return a;
+  };
+  return json{{"step", e.step},         {"plan", e.plan},   {"action", e.action},
+              {"expected", degrees(e.expected_steps)}, {"perceived", degrees(e.perceived_steps)},
+              {"agrees", e.agrees},     {"replanned", e.replanned}};
+}
+
+// Output goes to DIR/.partial first and is moved into DIR only when the run succeeded, so that a failed run
+// never leaves files that look like a success (it leaves DIR/FAILED.txt with the reason instead).
+class OutputDirectory {
+ public:
+  explicit OutputDirectory(fs::path dir) : dir_(std::move(dir)), partial_(dir_ / ".partial") {
+    fs::create_directories(dir_);
+    for (const char* name : {"plan.txt", "targets.json", "log.jsonl", "storyboard.svg", "summary.json", "FAILED.txt"})
+      fs::remove(dir_ / name);
+    for (const auto& entry : fs::directory_iterator(dir_)) {
+      const std::string name = entry.path().filename().string();
+      if (name.rfind("plan-", 0) == 0 || name.rfind("targets-", 0) == 0) fs::remove(entry.path());
+    }
+    fs::remove_all(partial_);
+    fs::create_directories(partial_);
+  }
+  void write(const std::string& name, const std::string& text) {
+    write_file((partial_ / name).string(), text);
+    names_.push_back(name);
+  }
+  void commit() {
+    for (const std::string& name : names_) fs::rename(partial_ / name, dir_ / name);
+    fs::remove_all(partial_);
+  }
+  void fail(const std::string& reason) {
+    std::error_code ignored;
+    fs::remove_all(partial_, ignored);
+    write_file((dir_ / "FAILED.txt").string(), reason + "\n");
+  }
+  [[nodiscard]] fs::path path(const std::string& name) const { return dir_ / name; }
+
+ private:
+  fs::path dir_, partial_;
+  std::vector<std::string> names_;
+};
+
+int exit_code_for(search::Status status) {
+  switch (status) {
+    case search::Status::unsolvable: return exit_unsolvable;
+    case search::Status::time_limit: return exit_time_limit;
+    case search::Status::memory_limit: return exit_memory_limit;
+    case search::Status::unsupported: return exit_unsupported;
+    case search::Status::solved: break;
+  }
+  return exit_internal;
+}
+
+int run(const RunArguments& args) {
+  // ---- inputs (exit 2 on anything unreadable or inconsistent)
+  pipeline::LoopConfig config;
+  cv::Mat first_image;
+  std::vector<int> goal_steps;
+  try {
+    config.object = articulated::load_object_description(args.object);
+    config.camera = perception::load_camera_description(args.camera);
+    config.scene = args.scene.empty() ? robot::Scene{} : robot::load_scene(args.scene);
+    const std::string urdf = args.robot.empty() ? bundled_directory("robots") + "/baxter.urdf" : args.robot;
+    config.arms = robot::make_arms(robot::RobotModel::from_file(urdf), config.scene);
+    if (args.model != "basic" && args.model != "conditional")
+      throw std::invalid_argument("--model must be basic or conditional, not " + args.model);
+    config.perception.model = args.model == "basic" ? articulated::Model::basic : articulated::Model::conditional;
+    config.perception.granularity_deg = args.granularity;
+    config.search.engine = args.engine;
+    config.search.limits.time_seconds = args.time_limit;
+    config.domains_directory = domains_directory();
+    config.max_replans = args.max_replans;
+  } catch (const std::exception& e) {
+    std::cerr << "plan-solve run: error: " << e.what() << "\n";
+    return exit_bad_input;
+  }
+  pipeline::SimulatorOptions simulator;
+  simulator.actuation_sigma_deg = args.actuation_sigma;
+  std::vector<double> world;
+  try {
+    for (const std::string& d : args.disturbances) simulator.disturbances.push_back(parse_disturbance(d));
+    first_image = perception::load_image(args.image);
+    // The simulated world starts where the first image shows the object.
+    const perception::Perception start = perception::perceive(first_image, config.object, config.camera, config.perception);
+    world = start.absolute_deg();
+    if (!args.goal_image.empty()) {
+      const perception::Perception goal =
+          perception::perceive(perception::load_image(args.goal_image), config.object, config.camera, config.perception);
+      goal_steps = goal.configuration_steps;
+    } else if (!args.goal_angles.empty()) {
+      goal_steps = perception::goal_steps_from_angles(parse_angles(args.goal_angles), config.object.object.num_links(),
+                                                      args.granularity);
+    } else {
+      throw std::invalid_argument("give the goal with --goal-angles or --goal-image");
+    }
+  } catch (const perception::PerceptionError& e) {
+    std::cerr << "plan-solve run: perception error: " << e.what() << "\n";
+    return exit_perception;
+  } catch (const std::exception& e) {
+    std::cerr << "plan-solve run: error: " << e.what() << "\n";
+    return exit_bad_input;
+  }
+  config.goal_steps = goal_steps;
+  simulator.first_image = first_image;
+
+  OutputDirectory out(args.out);
+  pipeline::SimulatedExecutor executor(config.object, config.camera, world, simulator);
+  std::ostringstream log;
+  struct Progress : pipeline::LoopObserver {
+    std::ostringstream* log;
+    int delta;
+    void on_plan(const pipeline::PlanRecord& p) override {
+      std::cout << (p.replan == 0 ? "plan" : "replan " + std::to_string(p.replan)) << ": " << p.steps.size()
+                << " steps (optimal " << p.optimal_length << "), engine " << p.engine << ", "
+                << p.statistics.total_seconds << " s\n";
+    }
+    void on_step(const pipeline::LogEntry& e) override {
+      *log << log_line(e, delta).dump() << "\n";
+      std::cout << "  step " << e.step << " " << e.action << (e.agrees ? "" : "  -> the scene disagrees: replanning")
+                << "\n";
+    }
+  } progress;
+  progress.log = &log;
+  progress.delta = args.granularity;
+
+  const int delta = args.granularity;
+  pipeline::LoopResult result;
+  try {
+    result = pipeline::run_loop(config, executor, &progress);
+  } catch (const perception::PerceptionError& e) {
+    out.fail(std::string("perception error: ") + e.what());
+    std::cerr << "plan-solve run: perception error: " << e.what() << "\n";
+    return exit_perception;
+  } catch (const pipeline::LoopError& e) {
+    out.fail(e.what());
+    std::cerr << "plan-solve run: error: " << e.what() << "\n";
+    switch (e.kind()) {
+      case pipeline::LoopError::Kind::bad_input: return exit_bad_input;
+      case pipeline::LoopError::Kind::no_plan: return exit_code_for(e.search_status());
+      case pipeline::LoopError::Kind::unreachable: return exit_unreachable;
+      case pipeline::LoopError::Kind::invalid_plan: return exit_internal;
+    }
+    return exit_internal;
+  } catch (const pddl::PddlError& e) {
+    out.fail(e.what());
+    std::cerr << "plan-solve run: error in a generated problem:\n" << e.diagnostics().format();
+    return exit_internal;
+  }
+
+  // ---- outputs
+  for (const pipeline::PlanRecord& p : result.plans) {
+    const std::string suffix = p.replan == 0 ? "" : "-" + std::to_string(p.replan);
+    out.write("plan" + suffix + ".txt", p.plan_ipc);
+    out.write("targets" + suffix + ".json", robot::write_targets(p.targets, "baxter"));
+  }
+  out.write("log.jsonl", log.str());
+  // The storyboard: the steps actually executed, from the first perception, replans marked.
+  std::vector<pipeline::StoryboardPanel> panels;
+  std::vector<double> current = articulated::to_absolute(articulated::to_relative(world));
+  {
+    std::size_t plan_index = 0, step_in_plan = 0;
+    for (const pipeline::LogEntry& e : result.log) {
+      if (e.plan != plan_index) plan_index = e.plan, step_in_plan = 0;
+      const articulated::DecodedStep& s = result.plans[e.plan].steps[step_in_plan++];
+      pipeline::StoryboardPanel panel;
+      panel.title = "step " + std::to_string(e.step) + ": j" + std::to_string(s.rotation.joint) +
+                    (s.rotation.direction > 0 ? " +" : " -") + std::to_string(static_cast<int>(s.rotation.angle_deg));
+      panel.absolute_deg.clear();
+      for (int k : e.step == 1 ? result.initial_steps : result.log[e.step - 2].perceived_steps)
+        panel.absolute_deg.push_back(k * delta);
+      panel.joint = s.rotation.joint;
+      panel.direction = s.rotation.direction;
+      panel.replanned = e.plan > 0 && step_in_plan == 1;
+      panels.push_back(std::move(panel));
+    }
+    pipeline::StoryboardPanel last;
+    last.title = result.goal_reached ? "goal seen" : "last seen";
+    for (int k : result.final_steps) last.absolute_deg.push_back(k * delta);
+    panels.push_back(std::move(last));
+  }
+  std::vector<double> goal_degrees;
+  for (int k : goal_steps) goal_degrees.push_back(k * delta);
+  out.write("storyboard.svg",
+            pipeline::storyboard_svg(config.object.object, panels, goal_degrees,
+                                     config.object.name + ": " + std::to_string(result.log.size()) + " steps, " +
+                                         std::to_string(result.replans) + " replans"));
+  json summary{{"goal_reached", result.goal_reached},
+               {"reason", result.reason},
+               {"replans", result.replans},
+               {"executed_steps", result.log.size()},
+               {"initial", steps_text(result.initial_steps, delta)},
+               {"goal", steps_text(goal_steps, delta)},
+               {"final", steps_text(result.final_steps, delta)},
+               {"first_plan_length", result.plans.empty() ? 0 : result.plans[0].steps.size()},
+               {"first_plan_optimal_length", result.plans.empty() ? 0 : result.plans[0].optimal_length}};
+  out.write("summary.json", summary.dump(2) + "\n");
+
+  std::cout << "initial configuration: " << steps_text(result.initial_steps, delta) << "\n"
+            << "goal configuration:    " << steps_text(goal_steps, delta) << "\n";
+  if (!result.plans.empty())
+    std::cout << "first plan: " << result.plans[0].steps.size() << " steps, optimum " << result.plans[0].optimal_length
+              << "\n";
+  std::cout << "executed " << result.log.size() << " steps with " << result.replans << " replans\n";
+  if (!result.goal_reached) {
+    out.fail("aborted: " + result.reason);
+    std::cerr << "plan-solve run: aborted: " << result.reason << "\n";
+    return exit_aborted;
+  }
+  out.commit();
+  std::cout << "storyboard: " << out.path("storyboard.svg").string() << "\n"
+            << "success: the goal configuration is seen after " << result.log.size() << " steps\n";
+  return exit_ok;
+}
+
+}  // namespace
+
+Command run_command() {
+  return Command{
+      "run", "perceive -> plan -> targets -> execute (simulated) -> perceive -> replan, until the goal is seen",
+      [](CLI::App& app) -> Runner {
+        auto args = std::make_shared<RunArguments>();
+        app.add_option("--image", args->image, "camera image of the start scene (PNG/JPEG)")->required();
+        app.add_option("--object", args->object, "object description (JSON)")->required();
+        app.add_option("--camera", args->camera, "camera description (JSON)")->required();
+        app.add_option("--scene", args->scene, "robot scene (JSON; default: Baxter at the simulated table)");
+        app.add_option("--goal-angles", args->goal_angles, "goal: absolute link orientations, degrees, comma-separated");
+        app.add_option("--goal-image", args->goal_image, "goal: an image of the goal configuration");
+        app.add_option("--model", args->model, "basic or conditional")->capture_default_str();
+        app.add_option("--granularity", args->granularity, "degrees per step (divides 360)")->capture_default_str();
+        app.add_option("--engine", args->engine, "search engine")->capture_default_str();
+        app.add_option("--time-limit", args->time_limit, "seconds per plan")->capture_default_str();
+        app.add_option("--disturb", args->disturbances, "STEP:LINK:DEG: knock LINK by DEG after STEP (repeatable)");
+        app.add_option("--actuation-noise", args->actuation_sigma, "σ of the rotation error, degrees");
+        app.add_option("--max-replans", args->max_replans, "replans before giving up")->capture_default_str();
+        app.add_option("--robot", args->robot, "URDF of the robot (default: the bundled Baxter)");
+        app.add_option("--out", args->out, "output directory")->capture_default_str();
+        return [args] { return run(*args); };
+      }};
+}
+
+}  // namespace artiplan::cli
