@@ -187,7 +187,6 @@ void check_domain(Domain& domain, Diagnostics& diagnostics) {
     checker.variable_list(predicate.parameters, "parameter", true);
   }
   for (const FunctionDeclaration& function : domain.functions) {
-    features.use(Features::action_costs, function.location, ":functions");
     if (function.name == "total-cost" && !function.parameters.empty()) {
       diagnostics.error(function.location, "total-cost takes no arguments");
     }

@@ -14,7 +14,7 @@ const TypedName* Scope::find(const std::string& name) const {
 }
 
 FormulaChecker::FormulaChecker(const Symbols& symbols, Diagnostics& diagnostics, Features& features,
-                               const std::unordered_map<std::string, const TypedName*>* objects)
+                               const NameMap<const TypedName*>* objects)
     : symbols_(symbols), diagnostics_(diagnostics), features_(features), objects_(objects) {}
 
 void FormulaChecker::variable_list(const std::vector<TypedName>& variables, const char* what, bool in_declaration) {
@@ -114,6 +114,11 @@ void FormulaChecker::effect(const Effect& effect, Scope& scope) {
   for (const Effect& child : effect.children) this->effect(child, scope);
 }
 
+void FormulaChecker::ground_atom(const Atom& atom) {
+  const Scope no_variables;
+  this->atom(atom, no_variables, false);
+}
+
 void FormulaChecker::atom(const Atom& atom, const Scope& scope, bool in_effect) {
   if (atom.predicate == "=") {
     if (in_effect) {
@@ -170,7 +175,8 @@ void FormulaChecker::arguments(const std::vector<Term>& terms, const Scope& scop
 
 void FormulaChecker::argument(const Term& term, const Scope& scope, const std::vector<std::string>* wanted,
                               std::size_t index, const std::string& owner) {
-  const std::string position = "argument " + std::to_string(index + 1) + " of '" + owner + "'";
+  // Built only for a message: this runs for every argument of every initial fact.
+  auto position = [&] { return "argument " + std::to_string(index + 1) + " of '" + owner + "'"; };
   if (term.is_variable()) {
     const TypedName* variable = scope.find(term.name);
     if (variable == nullptr) {
@@ -179,7 +185,7 @@ void FormulaChecker::argument(const Term& term, const Scope& scope, const std::v
       return;
     }
     if (wanted != nullptr && !symbols_.overlaps(variable->types, *wanted)) {
-      diagnostics_.error(term.location, "type mismatch: " + position + " must be of type '" + type_string(*wanted) +
+      diagnostics_.error(term.location, "type mismatch: " + position() + " must be of type '" + type_string(*wanted) +
                                             "', but '" + term.name + "' is declared as '" +
                                             type_string(variable->types) + "'");
     }
@@ -196,7 +202,7 @@ void FormulaChecker::argument(const Term& term, const Scope& scope, const std::v
     return;
   }
   if (wanted != nullptr && !symbols_.fits(object->types, *wanted)) {
-    diagnostics_.error(term.location, "type mismatch: " + position + " must be of type '" + type_string(*wanted) +
+    diagnostics_.error(term.location, "type mismatch: " + position() + " must be of type '" + type_string(*wanted) +
                                           "', but '" + term.name + "' is of type '" + type_string(object->types) +
                                           "'");
   }

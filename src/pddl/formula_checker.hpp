@@ -28,9 +28,11 @@ class FormulaChecker {
  public:
   /// `objects`: the problem's objects by name, or null in a domain (where only constants are known).
   FormulaChecker(const Symbols& symbols, Diagnostics& diagnostics, Features& features,
-                 const std::unordered_map<std::string, const TypedName*>* objects);
+                 const NameMap<const TypedName*>* objects);
 
   void condition(const Condition& condition, Scope& scope);
+  /// An atom with no variables in scope (an initial fact).
+  void ground_atom(const Atom& atom);
   void effect(const Effect& effect, Scope& scope);
   /// Checks a variable list's types and duplicates (parameters, quantifiers). In a predicate or function
   /// declaration only the arity matters, so a repeated name there is just a warning.
@@ -48,7 +50,7 @@ class FormulaChecker {
   const Symbols& symbols_;
   Diagnostics& diagnostics_;
   Features& features_;
-  const std::unordered_map<std::string, const TypedName*>* objects_;
+  const NameMap<const TypedName*>* objects_;
 };
 
 }  // namespace artiplan::pddl::detail

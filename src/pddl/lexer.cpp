@@ -2,6 +2,8 @@
 #include "lexer.hpp"
 
 #include <limits>
+#include <optional>
+#include <utility>
 
 namespace artiplan::pddl::detail {
 namespace {
@@ -11,6 +13,39 @@ bool ends_name(char c) { return is_space(c) || c == '(' || c == ')' || c == ';';
 
 Location location_of(const std::shared_ptr<const SourceFile>& file, const Token& token) {
   return Location{file, token.line, token.column};
+}
+
+std::string_view text_of(const LexedText& lexed, const Token& token) {
+  return std::string_view(lexed.lowered).substr(token.offset, token.length);
+}
+
+bool is_section_keyword(std::string_view name) {
+  static constexpr std::string_view kSections[] = {
+      ":requirements", ":types", ":constants", ":predicates", ":functions", ":action", ":derived",
+      ":durative-action", ":domain", ":objects", ":init", ":goal", ":metric", ":constraints"};
+  for (std::string_view section : kSections) {
+    if (name == section) return true;
+  }
+  return false;
+}
+
+// The first '(' that starts a section while nested deeper than directly inside the define, with the list
+// around it: (enclosing '(' index, section '(' index).
+std::optional<std::pair<std::uint32_t, std::uint32_t>> find_nested_section(const LexedText& lexed) {
+  std::vector<std::uint32_t> stack;
+  for (std::uint32_t i = 0; i + 1 < lexed.tokens.size(); ++i) {
+    const Token& token = lexed.tokens[i];
+    if (token.kind == TokenKind::open) {
+      const Token& next = lexed.tokens[i + 1];
+      if (stack.size() >= 2 && next.kind == TokenKind::name && is_section_keyword(text_of(lexed, next))) {
+        return std::make_pair(stack.back(), i);
+      }
+      stack.push_back(i);
+    } else if (token.kind == TokenKind::close && !stack.empty()) {
+      stack.pop_back();
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -95,11 +130,18 @@ LexedText lex(const std::shared_ptr<const SourceFile>& file, Diagnostics& diagno
     diagnostics.error(location_of(file, out.tokens[stray]), "unbalanced parentheses: ')' without a matching '('");
   }
   if (!open_stack.empty()) {
-    // The innermost unclosed list is where the reader most likely forgot a ')'.
-    const Token& innermost = out.tokens[open_stack.back()];
-    diagnostics.error(location_of(file, innermost),
-                      "unbalanced parentheses: '(' is never closed (" + std::to_string(open_stack.size()) +
-                          (open_stack.size() == 1 ? " list" : " lists") + " open at the end of the file)");
+    const std::size_t unclosed = open_stack.size();
+    std::string message = "unbalanced parentheses: '(' is never closed (" + std::to_string(unclosed) +
+                          (unclosed == 1 ? " list" : " lists") + " open at the end of the file)";
+    Location where = location_of(file, out.tokens[open_stack.back()]);
+    // A missing ')' shows where a section starts inside another list: point at that list instead.
+    if (const auto nested = find_nested_section(out)) {
+      where = location_of(file, out.tokens[nested->first]);
+      message += "; the section '" + std::string(text_of(out, out.tokens[nested->second + 1])) + "' at " +
+                 std::to_string(out.tokens[nested->second].line) + ":" +
+                 std::to_string(out.tokens[nested->second].column) + " starts inside this list";
+    }
+    diagnostics.error(where, std::move(message));
     for (std::uint32_t open : open_stack) out.tokens[open].match = end_index;
   }
   out.balanced = stray_closes.empty() && open_stack.empty();

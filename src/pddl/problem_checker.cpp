@@ -22,10 +22,13 @@ void check_domain_name(const Problem& problem, const Domain& domain, Diagnostics
 // Objects: known types, no duplicates; an object that repeats a domain constant with the same type is
 // dropped with a warning (IPC files do this), one with another type is an error.
 void check_objects(Problem& problem, const Symbols& symbols, Diagnostics& diagnostics, Features& features) {
-  std::unordered_map<std::string, const TypedName*> seen;
-  std::vector<TypedName> kept;
-  kept.reserve(problem.objects.size());
-  for (TypedName& object : problem.objects) {
+  NameMap<bool> seen;
+  seen.reserve(problem.objects.size());
+  // Names only: the map is rebuilt with pointers once the kept objects are final.
+  std::vector<bool> keep(problem.objects.size(), true);
+  bool dropped = false;
+  for (std::size_t i = 0; i < problem.objects.size(); ++i) {
+    const TypedName& object = problem.objects[i];
     if (!object.types.empty()) features.use(Features::typing, object.location, "- type");
     bool known_types = true;
     for (const std::string& type : object.types) {
@@ -43,14 +46,20 @@ void check_objects(Problem& problem, const Symbols& symbols, Diagnostics& diagno
                                                "' clashes with the domain constant of type '" +
                                                type_string(constant->types) + "'");
       }
+      keep[i] = false;
+      dropped = true;
       continue;
     }
-    const auto [it, inserted] = seen.emplace(object.name, nullptr);
-    if (!inserted) {
+    if (!seen.emplace(object.name, true).second) {
       diagnostics.error(object.location, "duplicate object '" + object.name + "'");
-      continue;
+      keep[i] = false;
+      dropped = true;
     }
-    kept.push_back(std::move(object));
+  }
+  if (!dropped) return;
+  std::vector<TypedName> kept;
+  for (std::size_t i = 0; i < problem.objects.size(); ++i) {
+    if (keep[i]) kept.push_back(std::move(problem.objects[i]));
   }
   problem.objects = std::move(kept);
 }
@@ -64,22 +73,17 @@ void check_problem(Problem& problem, const Domain& domain, Diagnostics& diagnost
   Features features;
   check_objects(problem, symbols, diagnostics, features);
 
-  std::unordered_map<std::string, const TypedName*> objects;
+  NameMap<const TypedName*> objects;
   objects.reserve(problem.objects.size());
   for (const TypedName& object : problem.objects) objects.emplace(object.name, &object);
   FormulaChecker checker(symbols, diagnostics, features, &objects);
-  const Scope no_variables;
 
   for (const Atom& fact : problem.init) {
-    Condition as_condition;
-    as_condition.kind = Condition::Kind::atom;
-    as_condition.atom = fact;  // checked like a goal atom, with no variables in scope
     if (symbols.is_derived(fact.predicate)) {
       diagnostics.error(fact.location, "derived predicate '" + fact.predicate + "' cannot be in :init");
       continue;
     }
-    Scope scope;
-    checker.condition(as_condition, scope);
+    checker.ground_atom(fact);
   }
   for (const NumericFact& fact : problem.numeric_init) {
     features.use(Features::action_costs, fact.location, "=");
@@ -99,6 +103,7 @@ void check_problem(Problem& problem, const Domain& domain, Diagnostics& diagnost
   Scope scope;
   checker.condition(problem.goal, scope);
   if (problem.metric) {
+    features.use(Features::action_costs, problem.metric->location, ":metric");
     if (symbols.function("total-cost") == nullptr) {
       diagnostics.warning(problem.metric->location, "the metric uses (total-cost), which the domain does not declare");
     }

@@ -3,12 +3,38 @@
 namespace artiplan::pddl::detail {
 
 Symbols::Symbols(const Domain& domain) {
-  parents_["object"] = {};
+  std::vector<std::vector<std::uint32_t>> parents;
+  auto index_of = [&](const std::string& name) {
+    const auto [it, inserted] = type_index_.emplace(name, static_cast<std::uint32_t>(parents.size()));
+    if (inserted) parents.emplace_back();
+    return it->second;
+  };
+  index_of("object");
+  for (const TypeDeclaration& type : domain.types) index_of(type.name);
   for (const TypeDeclaration& type : domain.types) {
     if (type.name == "object") continue;  // `object` is the root whatever the file says
-    std::vector<std::string>& parents = parents_[type.name];
+    const std::uint32_t child = index_of(type.name);
     for (const std::string& parent : type.parents) {
-      if (parent != type.name) parents.push_back(parent);
+      if (parent != type.name && has_type(parent)) parents[child].push_back(type_index_.find(parent)->second);
+    }
+  }
+  // Transitive closure by walking up from each type; the visited row also stops cycles.
+  const std::size_t count = parents.size();
+  subtype_.assign(count, std::vector<bool>(count, false));
+  for (std::size_t type = 0; type < count; ++type) {
+    std::vector<bool>& row = subtype_[type];
+    std::vector<std::uint32_t> frontier{static_cast<std::uint32_t>(type)};
+    row[type] = true;
+    row[0] = true;  // everything is an object
+    while (!frontier.empty()) {
+      const std::uint32_t current = frontier.back();
+      frontier.pop_back();
+      for (std::uint32_t parent : parents[current]) {
+        if (!row[parent]) {
+          row[parent] = true;
+          frontier.push_back(parent);
+        }
+      }
     }
   }
   for (const PredicateDeclaration& predicate : domain.predicates) predicates_.emplace(predicate.name, &predicate);
@@ -17,23 +43,12 @@ Symbols::Symbols(const Domain& domain) {
   for (const DerivedPredicate& derived : domain.derived_predicates) derived_.emplace(derived.predicate, true);
 }
 
-bool Symbols::has_type(std::string_view name) const { return parents_.count(std::string(name)) != 0; }
-
 bool Symbols::is_subtype(std::string_view sub, std::string_view super) const {
   if (super == "object" || sub == super) return true;
-  // Walk up the hierarchy; the step bound stops on cycles (which the domain checker reports).
-  std::vector<std::string_view> frontier{sub};
-  for (std::size_t steps = 0; !frontier.empty() && steps <= parents_.size() * 4 + 4; ++steps) {
-    const std::string_view current = frontier.back();
-    frontier.pop_back();
-    const auto it = parents_.find(std::string(current));
-    if (it == parents_.end()) continue;
-    for (const std::string& parent : it->second) {
-      if (parent == super) return true;
-      frontier.push_back(parent);
-    }
-  }
-  return false;
+  const auto sub_it = type_index_.find(sub);
+  const auto super_it = type_index_.find(super);
+  if (sub_it == type_index_.end() || super_it == type_index_.end()) return false;
+  return subtype_[sub_it->second][super_it->second];
 }
 
 bool Symbols::fits(const std::vector<std::string>& value, const std::vector<std::string>& wanted) const {

@@ -1,7 +1,8 @@
 #pragma once
-// What a domain declares, indexed for the checks: types with their hierarchy, predicates, functions,
-// constants. Built once per check; lookups are hash-map finds.
+// What a domain declares, indexed for the checks: types with their hierarchy (a precomputed subtype
+// matrix), predicates, functions, constants. Lookups take string_views without allocating.
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -11,12 +12,20 @@
 
 namespace artiplan::pddl::detail {
 
+/// Hash for unordered_map<std::string, ...> that also finds by string_view (no temporary strings).
+struct NameHash {
+  using is_transparent = void;
+  std::size_t operator()(std::string_view name) const { return std::hash<std::string_view>{}(name); }
+};
+template <typename Value>
+using NameMap = std::unordered_map<std::string, Value, NameHash, std::equal_to<>>;
+
 class Symbols {
  public:
   /// Indexes `domain` (which must outlive this). Reports nothing: the domain checker reports duplicates.
   explicit Symbols(const Domain& domain);
 
-  [[nodiscard]] bool has_type(std::string_view name) const;
+  [[nodiscard]] bool has_type(std::string_view name) const { return type_index_.find(name) != type_index_.end(); }
   /// True when every type in `value` is a subtype of one in `wanted` (empty lists mean object).
   [[nodiscard]] bool fits(const std::vector<std::string>& value, const std::vector<std::string>& wanted) const;
   /// True when some object could have both types: one list has a type related to one in the other.
@@ -26,20 +35,21 @@ class Symbols {
   [[nodiscard]] const PredicateDeclaration* predicate(std::string_view name) const { return find(predicates_, name); }
   [[nodiscard]] const FunctionDeclaration* function(std::string_view name) const { return find(functions_, name); }
   [[nodiscard]] const TypedName* constant(std::string_view name) const { return find(constants_, name); }
-  [[nodiscard]] bool is_derived(std::string_view name) const { return derived_.count(std::string(name)) != 0; }
+  [[nodiscard]] bool is_derived(std::string_view name) const { return derived_.find(name) != derived_.end(); }
 
  private:
   template <typename T>
-  static const T* find(const std::unordered_map<std::string, const T*>& map, std::string_view name) {
-    const auto it = map.find(std::string(name));
+  static const T* find(const NameMap<const T*>& map, std::string_view name) {
+    const auto it = map.find(name);
     return it == map.end() ? nullptr : it->second;
   }
 
-  std::unordered_map<std::string, std::vector<std::string>> parents_;  // type -> direct parents
-  std::unordered_map<std::string, const PredicateDeclaration*> predicates_;
-  std::unordered_map<std::string, const FunctionDeclaration*> functions_;
-  std::unordered_map<std::string, const TypedName*> constants_;
-  std::unordered_map<std::string, bool> derived_;
+  NameMap<std::uint32_t> type_index_;  // type name -> row of subtype_
+  std::vector<std::vector<bool>> subtype_;  // subtype_[a][b]: a is b or below it (types are few)
+  NameMap<const PredicateDeclaration*> predicates_;
+  NameMap<const FunctionDeclaration*> functions_;
+  NameMap<const TypedName*> constants_;
+  NameMap<bool> derived_;
 };
 
 /// "t", or "(either a b)" for messages.

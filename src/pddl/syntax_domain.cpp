@@ -26,17 +26,11 @@ void SyntaxParser::domain_section(Domain& domain) {
       domain.types.push_back(TypeDeclaration{std::move(type.name), std::move(type.types), type.location});
     }
   } else if (keyword == ":constants") {
-    std::vector<TypedName> constants = typed_list(ListKind::objects);
-    domain.constants.insert(domain.constants.end(), std::make_move_iterator(constants.begin()),
-                            std::make_move_iterator(constants.end()));
+    append(domain.constants, typed_list(ListKind::objects));
   } else if (keyword == ":predicates") {
-    std::vector<PredicateDeclaration> predicates = predicate_declarations();
-    domain.predicates.insert(domain.predicates.end(), std::make_move_iterator(predicates.begin()),
-                             std::make_move_iterator(predicates.end()));
+    append(domain.predicates, predicate_declarations());
   } else if (keyword == ":functions") {
-    std::vector<FunctionDeclaration> functions = function_declarations();
-    domain.functions.insert(domain.functions.end(), std::make_move_iterator(functions.begin()),
-                            std::make_move_iterator(functions.end()));
+    append(domain.functions, function_declarations());
   } else if (keyword == ":action") {
     domain.actions.push_back(action(open));
     return;

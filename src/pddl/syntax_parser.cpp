@@ -244,7 +244,7 @@ Condition SyntaxParser::condition_inner(std::uint32_t open_index) {
     next();
     out.kind = Condition::Kind::atom;
     out.atom.predicate = std::string(keyword);
-    out.atom.location = location(head);
+    out.atom.location = out.location;  // an atom is located at its '(' like every other node
     out.atom.arguments = terms_until_close(true);
   }
   return out;
@@ -323,7 +323,7 @@ Effect SyntaxParser::effect_inner(std::uint32_t open_index) {
     next();
     out.kind = Effect::Kind::add;
     out.atom.predicate = std::string(keyword);
-    out.atom.location = location(head);
+    out.atom.location = out.location;  // an atom is located at its '(' like every other node
     out.atom.arguments = terms_until_close(true);
   }
   return out;

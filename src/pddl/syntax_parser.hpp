@@ -8,12 +8,23 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "artiplan/pddl/ast.hpp"
 #include "lexer.hpp"
 
 namespace artiplan::pddl::detail {
+
+/// Appends `from` to `to` (sections may repeat); a plain move in the usual case of one section.
+template <typename T>
+void append(std::vector<T>& to, std::vector<T>&& from) {
+  if (to.empty()) {
+    to = std::move(from);
+  } else {
+    to.insert(to.end(), std::make_move_iterator(from.begin()), std::make_move_iterator(from.end()));
+  }
+}
 
 /// Nesting deeper than this is refused (an error, never a stack overflow).
 inline constexpr int kMaxNesting = 200;

@@ -27,9 +27,7 @@ void SyntaxParser::problem_section(Problem& problem) {
     std::vector<Name> more = requirements();
     problem.requirements.insert(problem.requirements.end(), more.begin(), more.end());
   } else if (keyword == ":objects") {
-    std::vector<TypedName> objects = typed_list(ListKind::objects);
-    problem.objects.insert(problem.objects.end(), std::make_move_iterator(objects.begin()),
-                           std::make_move_iterator(objects.end()));
+    append(problem.objects, typed_list(ListKind::objects));
   } else if (keyword == ":init") {
     while (!at_close()) {
       // An error in one initial fact skips just that fact.
