@@ -13,7 +13,9 @@ namespace artiplan::articulated {
 
 namespace {
 
-[[noreturn]] void reject(const std::string& why) { throw std::invalid_argument("not an articulated-object problem: " + why); }
+[[noreturn]] void reject(const std::string& why) {
+  throw std::invalid_argument("not an articulated-object problem: " + why);
+}
 
 std::string atom_text(const pddl::Atom& atom) {
   std::string text = "(" + atom.predicate;
@@ -37,8 +39,7 @@ bool declares(const pddl::Domain& domain, const char* predicate, std::size_t ari
 
 Model recognise_domain(const pddl::Domain& domain) {
   for (const char* predicate : {"connected", "angle-joint", "angle-before"})
-    if (!declares(domain, predicate, 2))
-      reject("domain " + domain.name + " declares no binary predicate " + predicate);
+    if (!declares(domain, predicate, 2)) reject("domain " + domain.name + " declares no binary predicate " + predicate);
   for (const char* action : {"increase-angle", "decrease-angle"})
     if (std::none_of(domain.actions.begin(), domain.actions.end(),
                      [&](const pddl::Action& a) { return a.name == action; }))
@@ -131,8 +132,8 @@ Chain read_chain(const std::vector<const pddl::Atom*>& connected, const std::vec
         hidden = end;
     }
   }
-  if (hidden.empty()) reject("cannot tell which end of the chain (" + ends[0] + " or " + ends[1] +
-                             ") is the hidden link l0: name it l0");
+  if (hidden.empty())
+    reject("cannot tell which end of the chain (" + ends[0] + " or " + ends[1] + ") is the hidden link l0: name it l0");
 
   Chain chain;
   std::string link = hidden;
@@ -141,7 +142,8 @@ Chain read_chain(const std::vector<const pddl::Atom*>& connected, const std::vec
     chain.link_index[link] = chain.links.size();
     chain.links.push_back(link);
     const auto& joints = joints_of_link[link];
-    const auto next = std::find_if(joints.begin(), joints.end(), [&](const std::string& j) { return j != previous_joint; });
+    const auto next =
+        std::find_if(joints.begin(), joints.end(), [&](const std::string& j) { return j != previous_joint; });
     if (next == joints.end()) break;
     const std::string& joint = *next;
     if (chain.joint_index.count(joint)) reject("the links form a cycle at joint " + joint);
@@ -170,8 +172,8 @@ void check_affected(const Chain& chain, const std::vector<const pddl::Atom*>& af
     const bool link_of_pivot = side->second == i->second || side->second == i->second + 1;
     if (!link_of_pivot || k->second <= i->second)
       reject(atom_text(*atom) + " is not physical: turning " + atom->arguments[2].name + " moves " +
-             chain.links[i->second + 1] + ".." + chain.links.back() + " only, so it changes the angles of the joints after it, not " +
-             atom->arguments[0].name);
+             chain.links[i->second + 1] + ".." + chain.links.back() +
+             " only, so it changes the angles of the joints after it, not " + atom->arguments[0].name);
     seen[(k->second * (n + 1) + side->second) * n + i->second] = 1;
   }
   for (std::size_t i = 0; i < n; ++i)
@@ -234,11 +236,16 @@ DecodedProblem decode_problem(const pddl::Domain& domain, const pddl::Problem& p
   std::vector<const pddl::Atom*> connected, before, joint_angles, affected;
   for (const pddl::Atom& atom : problem.init) {
     const std::size_t arity = atom.arguments.size();
-    if (atom.predicate == "connected" && arity == 2) connected.push_back(&atom);
-    else if (atom.predicate == "angle-before" && arity == 2) before.push_back(&atom);
-    else if (atom.predicate == "angle-joint" && arity == 2) joint_angles.push_back(&atom);
-    else if (atom.predicate == "affected" && arity == 3 && model == Model::conditional) affected.push_back(&atom);
-    else reject("unexpected initial fact " + atom_text(atom));
+    if (atom.predicate == "connected" && arity == 2)
+      connected.push_back(&atom);
+    else if (atom.predicate == "angle-before" && arity == 2)
+      before.push_back(&atom);
+    else if (atom.predicate == "angle-joint" && arity == 2)
+      joint_angles.push_back(&atom);
+    else if (atom.predicate == "affected" && arity == 3 && model == Model::conditional)
+      affected.push_back(&atom);
+    else
+      reject("unexpected initial fact " + atom_text(atom));
   }
   const AngleCycle angles = read_angles(before);
   const Chain chain = read_chain(connected, affected);
@@ -275,8 +282,7 @@ std::string lower(std::string text) {
 }
 
 std::unordered_map<std::string, std::size_t> index_names(const std::vector<std::string>& given, std::size_t count,
-                                                          std::size_t first, const std::string& prefix,
-                                                          int scale = 1) {
+                                                         std::size_t first, const std::string& prefix, int scale = 1) {
   std::unordered_map<std::string, std::size_t> index;
   for (std::size_t i = 0; i < count; ++i)
     index[given.empty() ? prefix + std::to_string((first + i) * scale) : lower(given[i])] = i;
@@ -319,9 +325,12 @@ std::vector<DecodedStep> decode_plan(const DecodedProblem& problem, const std::v
     };
     const std::string name = lower(call.name);
     int direction = 0;
-    if (name == "increase-angle") direction = +1;
-    else if (name == "decrease-angle") direction = -1;
-    else fail("not a rotation (expected increase-angle or decrease-angle)");
+    if (name == "increase-angle")
+      direction = +1;
+    else if (name == "decrease-angle")
+      direction = -1;
+    else
+      fail("not a rotation (expected increase-angle or decrease-angle)");
     if (call.arguments.size() != 5) fail("takes 5 arguments (?link1 ?link2 ?joint ?a1 ?a2)");
     std::vector<std::string> args;
     for (const std::string& a : call.arguments) args.push_back(lower(a));
@@ -371,9 +380,11 @@ std::vector<double> decode_state(const DecodedProblem& problem, const std::vecto
       throw std::invalid_argument("cannot read state atom " + atom);
     const auto angle = angles.find(text.substr(prefix.size(), space - prefix.size()));
     const auto joint = joints.find(text.substr(space + 1, close - space - 1));
-    if (angle == angles.end() || joint == joints.end()) throw std::invalid_argument("unknown angle or joint in " + atom);
+    if (angle == angles.end() || joint == joints.end())
+      throw std::invalid_argument("unknown angle or joint in " + atom);
     int& value = values[joint->second];
-    if (value >= 0) throw std::invalid_argument("the state gives joint " + text.substr(space + 1, close - space - 1) + " two angles");
+    if (value >= 0)
+      throw std::invalid_argument("the state gives joint " + text.substr(space + 1, close - space - 1) + " two angles");
     value = static_cast<int>(angle->second);
   }
   std::vector<double> absolute(n);

@@ -1,13 +1,15 @@
 #include "artiplan/articulated/encoding.hpp"
 
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
 #include <string_view>
-#include <initializer_list>
 
 namespace artiplan::articulated {
 
-const char* to_string(Model model) { return model == Model::basic ? "basic" : "conditional"; }
+const char* to_string(Model model) {
+  return model == Model::basic ? "basic" : "conditional";
+}
 
 std::string domain_path(Model model) {
   return model == Model::basic ? "articulated/basic-domain.pddl" : "articulated/conditional-domain.pddl";
@@ -26,7 +28,9 @@ std::string concat(std::initializer_list<std::string_view> pieces) {
 }
 }  // namespace
 
-std::string angle_object_name(int degrees) { return concat({"d", std::to_string(degrees)}); }
+std::string angle_object_name(int degrees) {
+  return concat({"d", std::to_string(degrees)});
+}
 
 int steps_per_turn(int granularity_deg) {
   if (granularity_deg < 1 || granularity_deg >= 360 || 360 % granularity_deg != 0)
@@ -100,8 +104,12 @@ class LineWriter {
   std::size_t column_ = 0;
 };
 
-std::string link(std::size_t i) { return concat({"l", std::to_string(i)}); }
-std::string joint(std::size_t i) { return concat({"j", std::to_string(i)}); }
+std::string link(std::size_t i) {
+  return concat({"l", std::to_string(i)});
+}
+std::string joint(std::size_t i) {
+  return concat({"j", std::to_string(i)});
+}
 
 }  // namespace
 

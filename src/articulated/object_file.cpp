@@ -146,9 +146,8 @@ std::string write_object_description(const ObjectDescription& description) {
   auto links = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < description.object.link_lengths.size(); ++i) {
     const LinkTag tag = i < description.tags.size() ? description.tags[i] : LinkTag{};
-    links.push_back(nlohmann::ordered_json{{"length_m", description.object.link_lengths[i]},
-                     {"tag_id", tag.tag_id},
-                     {"tag_offset_m", tag.offset_m}});
+    links.push_back(nlohmann::ordered_json{
+        {"length_m", description.object.link_lengths[i]}, {"tag_id", tag.tag_id}, {"tag_offset_m", tag.offset_m}});
   }
   document["links"] = links;
   return document.dump(2) + "\n";

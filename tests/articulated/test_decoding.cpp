@@ -59,14 +59,13 @@ TEST(DecodeProblem, SaysWhyAProblemIsNotAnArticulatedObject) {
             std::string::npos);
   EXPECT_NE(decode_error(Model::basic, replaced(basic_three, "(angle-before d270 d0)", "")).find("one cycle"),
             std::string::npos);
-  EXPECT_NE(decode_error(Model::basic, replaced(basic_three, "(connected j3 l3)", "(connected j3 l1)"))
-                .find("not a chain"),
-            std::string::npos);
+  EXPECT_NE(
+      decode_error(Model::basic, replaced(basic_three, "(connected j3 l3)", "(connected j3 l1)")).find("not a chain"),
+      std::string::npos);
   EXPECT_NE(decode_error(Model::basic, replaced(basic_three, "(connected j3 l3)", "")).find("j3 connects 1 links"),
             std::string::npos);
-  EXPECT_NE(decode_error(Model::basic,
-                         replaced(basic_three, "(:goal (and (angle-joint d90 j1)))",
-                                  "(:goal (and (angle-joint d90 j1) (angle-joint d0 j1)))"))
+  EXPECT_NE(decode_error(Model::basic, replaced(basic_three, "(:goal (and (angle-joint d90 j1)))",
+                                                "(:goal (and (angle-joint d90 j1) (angle-joint d0 j1)))"))
                 .find("two angles"),
             std::string::npos);
   EXPECT_NE(decode_error(Model::basic, replaced(basic_three, "(:goal (and (angle-joint d90 j1)))",
@@ -77,8 +76,9 @@ TEST(DecodeProblem, SaysWhyAProblemIsNotAnArticulatedObject) {
                 .find("two predecessors"),
             std::string::npos);
   // Angle names that contradict the cycle's order.
-  EXPECT_NE(decode_error(Model::basic, replaced(basic_three, "(angle-before d0 d90) (angle-before d90 d180) (angle-before d180 d270)",
-                                                "(angle-before d0 d180) (angle-before d180 d90) (angle-before d90 d270)"))
+  EXPECT_NE(decode_error(Model::basic,
+                         replaced(basic_three, "(angle-before d0 d90) (angle-before d90 d180) (angle-before d180 d270)",
+                                  "(angle-before d0 d180) (angle-before d180 d90) (angle-before d90 d270)"))
                 .find("by its place"),
             std::string::npos);
 }
@@ -89,9 +89,10 @@ TEST(DecodeProblem, ConditionalProblemsMustListTheFaithfulAffectedFacts) {
   // Fig. 5 read literally (only the rotated link l_i as ?link1) leaves the other grounding unphysical.
   EXPECT_NE(decode_error(Model::conditional, replaced(good, "(affected j3 l1 j2)", "")).find("is missing"),
             std::string::npos);
-  EXPECT_NE(decode_error(Model::conditional, replaced(good, "(affected j3 l1 j2)", "(affected j3 l1 j2) (affected j1 l1 j2)"))
-                .find("not physical"),
-            std::string::npos);
+  EXPECT_NE(
+      decode_error(Model::conditional, replaced(good, "(affected j3 l1 j2)", "(affected j3 l1 j2) (affected j1 l1 j2)"))
+          .find("not physical"),
+      std::string::npos);
 }
 
 TEST(DecodePlan, BothGroundingsOfARotationAreTheSamePhysicalStep) {
@@ -99,10 +100,9 @@ TEST(DecodePlan, BothGroundingsOfARotationAreTheSamePhysicalStep) {
     const DecodedProblem d = decode_problem(
         testing::domain(model), parse(model, encode_problem(model, ProblemSpec{"p", 3, 90, {0, 1, 1}, {0, 0, 0}, ""})));
     // The value the model stores for j2: relative 90 (basic) or l2's orientation 90 (conditional).
-    const std::vector<DecodedStep> steps =
-        decode_plan(d, {{"increase-angle", {"l1", "l2", "j2", "d90", "d180"}},
-                        {"decrease-angle", {"l2", "l1", "j2", "d180", "d90"}},
-                        {"DECREASE-ANGLE", {"L0", "L1", "J1", "D0", "D270"}}});
+    const std::vector<DecodedStep> steps = decode_plan(d, {{"increase-angle", {"l1", "l2", "j2", "d90", "d180"}},
+                                                           {"decrease-angle", {"l2", "l1", "j2", "d180", "d90"}},
+                                                           {"DECREASE-ANGLE", {"L0", "L1", "J1", "D0", "D270"}}});
     ASSERT_EQ(steps.size(), 3u);
     EXPECT_EQ(steps[0].rotation.joint, 2u);
     EXPECT_EQ(steps[0].rotation.direction, 1);
@@ -126,10 +126,12 @@ TEST(DecodePlan, NamesTheStepThatIsNotARotation) {
     return std::string();
   };
   EXPECT_NE(error({{"pick-up", {"l1"}}}).find("plan step 1 (pick-up l1): not a rotation"), std::string::npos);
-  EXPECT_NE(error({{"increase-angle", {"l0", "l1", "j1", "d0", "d90"}}, {"increase-angle", {"l0", "l2", "j1", "d90", "d180"}}})
+  EXPECT_NE(error({{"increase-angle", {"l0", "l1", "j1", "d0", "d90"}},
+                   {"increase-angle", {"l0", "l2", "j1", "d90", "d180"}}})
                 .find("plan step 2"),
             std::string::npos);
-  EXPECT_NE(error({{"increase-angle", {"l0", "l1", "j1", "d90", "d180"}}}).find("is 0 degrees here"), std::string::npos);
+  EXPECT_NE(error({{"increase-angle", {"l0", "l1", "j1", "d90", "d180"}}}).find("is 0 degrees here"),
+            std::string::npos);
   EXPECT_NE(error({{"increase-angle", {"l0", "l1", "j1", "d0", "d180"}}}).find("not one step after"),
             std::string::npos);
   EXPECT_NE(error({{"increase-angle", {"l0", "l1", "j9", "d0", "d90"}}}).find("j9 is not a joint"), std::string::npos);
@@ -145,7 +147,8 @@ TEST(DecodeState, ReadsEitherModelsAngles) {
             (std::vector<double>{90, 0}));
   DecodedProblem conditional = basic;
   conditional.model = Model::conditional;
-  EXPECT_EQ(decode_state(conditional, {"(angle-joint d90 j1)", "(angle-joint d270 j2)"}), (std::vector<double>{90, 270}));
+  EXPECT_EQ(decode_state(conditional, {"(angle-joint d90 j1)", "(angle-joint d270 j2)"}),
+            (std::vector<double>{90, 270}));
   EXPECT_THROW(decode_state(basic, {"(angle-joint d90 j1)"}), std::invalid_argument);
   EXPECT_THROW(decode_state(basic, {"(angle-joint d90 j1)", "(angle-joint d0 j1)", "(angle-joint d0 j2)"}),
                std::invalid_argument);

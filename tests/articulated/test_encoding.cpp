@@ -52,12 +52,11 @@ TEST(Encoding, BasicModelStoresRelativeAngles) {
 }
 
 TEST(Encoding, ConditionalModelStoresAbsoluteOrientationsAndBothOrderingsOfAffected) {
-  const auto problem =
-      parse(Model::conditional, encode_problem(Model::conditional, spec_of({0, 0, 0}, {1, 1, 0}, 90)));
+  const auto problem = parse(Model::conditional, encode_problem(Model::conditional, spec_of({0, 0, 0}, {1, 1, 0}, 90)));
   EXPECT_EQ(problem.goal.children[1].atom.arguments[0].name, "d90");
   EXPECT_EQ(count_facts(problem, "affected"), 6u);  // n(n-1)
-  for (const char* fact : {"(affected j2 l0 j1)", "(affected j2 l1 j1)", "(affected j3 l0 j1)",
-                           "(affected j3 l1 j1)", "(affected j3 l1 j2)", "(affected j3 l2 j2)"})
+  for (const char* fact : {"(affected j2 l0 j1)", "(affected j2 l1 j1)", "(affected j3 l0 j1)", "(affected j3 l1 j1)",
+                           "(affected j3 l1 j2)", "(affected j3 l2 j2)"})
     EXPECT_TRUE(has_fact(problem, fact)) << fact;
   const auto large = parse(Model::conditional, generate_problem({Model::conditional, 40, 30, 5}));
   EXPECT_EQ(count_facts(large, "affected"), 40u * 39u);

@@ -26,13 +26,16 @@ std::string error_of(const std::string& text) {
 
 std::string with(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);
-  if (at == std::string::npos) ADD_FAILURE() << "fixture has no " << from;
-  else text.replace(at, from.size(), to);
+  if (at == std::string::npos)
+    ADD_FAILURE() << "fixture has no " << from;
+  else
+    text.replace(at, from.size(), to);
   return text;
 }
 
 TEST(ObjectFile, ReadsTheBundledExample) {
-  const ObjectDescription d = load_object_description(std::string(ARTIPLAN_TEST_DATA_DIR) + "/articulated/wooden-7.json");
+  const ObjectDescription d =
+      load_object_description(std::string(ARTIPLAN_TEST_DATA_DIR) + "/articulated/wooden-7.json");
   EXPECT_EQ(d.name, "wooden-7");
   EXPECT_EQ(d.object.num_links(), 7u);
   EXPECT_DOUBLE_EQ(d.object.link_lengths[6], 0.2);
@@ -77,8 +80,9 @@ TEST(ObjectFile, ErrorsNameTheFileAndTheField) {
   EXPECT_EQ(error_of(with(minimal, R"("theta_deg": 0)", R"("theta": 0)")), "obj.json: base.theta: unknown field");
   EXPECT_EQ(error_of(with(minimal, R"("tag_size_m": 0.05)", R"("tag_size_m": 0)")),
             "obj.json: tag_size_m: must be positive, got 0");
-  EXPECT_NE(error_of(with(minimal, R"("tag_offset_m": 0.2}])", R"("tag_offset_m": 0.5}])")).find("links[2].tag_offset_m"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(with(minimal, R"("tag_offset_m": 0.2}])", R"("tag_offset_m": 0.5}])")).find("links[2].tag_offset_m"),
+      std::string::npos);
   EXPECT_EQ(error_of(with(minimal, R"("links": [)", R"("links": [], "x": [)")), "obj.json: x: unknown field");
   EXPECT_EQ(error_of("[1, 2]"), "obj.json: (top level): must be a JSON object");
   EXPECT_NE(error_of("{\"name\": ").find("obj.json: not valid JSON: parse error at line 1"), std::string::npos);

@@ -34,7 +34,8 @@ Solved solve(const task::Task& task, const std::string& engine) {
 // The configuration a decoded plan ends in must be the goal (all joints are given in generated goals).
 void expect_reaches_goal(const DecodedProblem& decoded, const std::vector<ActionCall>& calls) {
   const auto steps = decode_plan(decoded, calls);
-  const std::vector<double> final_configuration = steps.empty() ? decoded.initial_absolute : steps.back().absolute_after;
+  const std::vector<double> final_configuration =
+      steps.empty() ? decoded.initial_absolute : steps.back().absolute_after;
   EXPECT_EQ(final_configuration, decoded.goal_absolute);
 }
 

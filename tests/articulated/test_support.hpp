@@ -10,7 +10,9 @@
 
 namespace artiplan::articulated::testing {
 
-inline std::string domain_file(Model model) { return std::string(ARTIPLAN_SOURCE_DIR) + "/domains/" + domain_path(model); }
+inline std::string domain_file(Model model) {
+  return std::string(ARTIPLAN_SOURCE_DIR) + "/domains/" + domain_path(model);
+}
 
 /// The bundled domain of `model`, parsed once per process.
 inline const pddl::Domain& domain(Model model) {

@@ -85,10 +85,14 @@ std::string table(const std::map<Key, std::map<std::string, Cell>>& cells, const
         md << " 0/" << c.runs << " |";
         continue;
       }
-      const std::string solved = c.solved < c.runs ? " (" + std::to_string(c.solved) + "/" + std::to_string(c.runs) + ")" : "";
-      if (std::string(what) == "time") md << ' ' << fixed(c.mean(c.time), 3) << solved << " |";
-      else if (std::string(what) == "expanded") md << ' ' << fixed(c.mean(c.expanded), 0) << solved << " |";
-      else md << ' ' << fixed(c.mean(c.length), 1) << solved << " |";
+      const std::string solved =
+          c.solved < c.runs ? " (" + std::to_string(c.solved) + "/" + std::to_string(c.runs) + ")" : "";
+      if (std::string(what) == "time")
+        md << ' ' << fixed(c.mean(c.time), 3) << solved << " |";
+      else if (std::string(what) == "expanded")
+        md << ' ' << fixed(c.mean(c.expanded), 0) << solved << " |";
+      else
+        md << ' ' << fixed(c.mean(c.length), 1) << solved << " |";
     }
     md << '\n';
   }

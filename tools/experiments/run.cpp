@@ -36,7 +36,8 @@ bool check_plan(const pddl::Domain& domain, const pddl::Problem& problem, const 
     return false;
   }
   const auto decoded_steps = articulated::decode_plan(decoded, calls);
-  const auto& final_configuration = decoded_steps.empty() ? decoded.initial_absolute : decoded_steps.back().absolute_after;
+  const auto& final_configuration =
+      decoded_steps.empty() ? decoded.initial_absolute : decoded_steps.back().absolute_after;
   if (final_configuration != decoded.goal_absolute) {
     why = "the decoded plan does not reach the goal configuration";
     return false;
@@ -82,8 +83,8 @@ std::vector<RunRecord> run_instance(const Domains& domains, const InstanceSpec& 
   try {
     problem = pddl::load_problem_string(articulated::generate_problem(generator), domain, "<generated>");
     decoded = articulated::decode_problem(domain, problem);
-    base.optimal_length = articulated::optimal_plan_length(decoded.initial_absolute, decoded.goal_absolute,
-                                                           decoded.granularity_deg);
+    base.optimal_length =
+        articulated::optimal_plan_length(decoded.initial_absolute, decoded.goal_absolute, decoded.granularity_deg);
     task = task::ground(domain, problem);
   } catch (const std::bad_alloc&) {
     return fail_all("out of memory while grounding");

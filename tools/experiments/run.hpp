@@ -13,11 +13,11 @@ namespace artiplan::experiments {
 struct RunRecord {
   InstanceSpec instance;
   std::string engine;
-  std::string status;          ///< solved, time_limit, memory_limit, unsolvable, unsupported, skipped, error
-  bool valid = false;          ///< the plan passed the lifted validator and decodes to the goal configuration
-  double ground_seconds = 0;   ///< parse + ground (shared by the engines of one instance)
+  std::string status;         ///< solved, time_limit, memory_limit, unsolvable, unsupported, skipped, error
+  bool valid = false;         ///< the plan passed the lifted validator and decodes to the goal configuration
+  double ground_seconds = 0;  ///< parse + ground (shared by the engines of one instance)
   double search_seconds = 0;
-  double total_seconds = 0;    ///< ground + search
+  double total_seconds = 0;  ///< ground + search
   std::uint64_t expanded = 0;
   std::uint64_t generated = 0;
   std::size_t plan_length = 0;

@@ -17,10 +17,14 @@ const char* const palette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#946
 std::string escape(const std::string& text) {
   std::string out;
   for (char c : text) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else out += c;
+    if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '&')
+      out += "&amp;";
+    else
+      out += c;
   }
   return out;
 }
@@ -137,7 +141,8 @@ std::string line_plot_svg(const PlotSpec& spec, const std::vector<PlotLine>& lin
     svg << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"1.8\" points=\"";
     for (auto [px, py] : pts) svg << px << ',' << py << ' ';
     svg << "\"/>\n";
-    for (auto [px, py] : pts) svg << "<circle cx=\"" << px << "\" cy=\"" << py << "\" r=\"2.8\" fill=\"" << colour << "\"/>\n";
+    for (auto [px, py] : pts)
+      svg << "<circle cx=\"" << px << "\" cy=\"" << py << "\" r=\"2.8\" fill=\"" << colour << "\"/>\n";
     const double ly = top + 8 + 18 * shown++;
     svg << "<line x1=\"" << (width - right + 12) << "\" y1=\"" << ly << "\" x2=\"" << (width - right + 36) << "\" y2=\""
         << ly << "\" stroke=\"" << colour << "\" stroke-width=\"2\"/>\n<text x=\"" << (width - right + 42) << "\" y=\""
