@@ -1,0 +1,11 @@
+; Roads a-b-c-d of length 2 each; airports at a and c. Fly a->c (3), drive c->d (2).
+(define (problem travel-costs-p02)
+  (:domain travel-costs)
+  (:objects a b c d - city)
+  (:init (at a) (airport a) (airport c)
+         (road a b) (road b a) (road b c) (road c b) (road c d) (road d c)
+         (= (road-length a b) 2) (= (road-length b a) 2) (= (road-length b c) 2) (= (road-length c b) 2)
+         (= (road-length c d) 2) (= (road-length d c) 2)
+         (= (total-cost) 0))
+  (:goal (at d))
+  (:metric minimize (total-cost)))
