@@ -1,0 +1,11 @@
+; The direct road a-d is long (5); the detour a-b-c-d costs 3.
+(define (problem travel-costs-p01)
+  (:domain travel-costs)
+  (:objects a b c d - city)
+  (:init (at a)
+         (road a b) (road b a) (road b c) (road c b) (road c d) (road d c) (road a d) (road d a)
+         (= (road-length a b) 1) (= (road-length b a) 1) (= (road-length b c) 1) (= (road-length c b) 1)
+         (= (road-length c d) 1) (= (road-length d c) 1) (= (road-length a d) 5) (= (road-length d a) 5)
+         (= (total-cost) 0))
+  (:goal (at d))
+  (:metric minimize (total-cost)))
