@@ -35,7 +35,7 @@ std::uint32_t Datalog::index_for(std::uint32_t predicate, const std::vector<std:
   Index index;
   index.predicate = predicate;
   index.positions = positions;
-  for (std::uint32_t atom : atoms_of(predicate)) index.buckets[key_of(index, table_.args(atom))].push_back(atom);
+  for (std::uint32_t atom : atoms_of(predicate)) index.get(key_of(index, table_.args(atom))).push_back(atom);
   indexes_.push_back(std::move(index));
   pred_indexes_[predicate].push_back(id);
   return id;
@@ -49,7 +49,7 @@ void Datalog::insert_into_indexes(std::uint32_t atom) {
   const std::uint32_t* args = table_.args(atom);
   for (std::uint32_t i : pred_indexes_[predicate]) {
     Index& index = indexes_[i];
-    index.buckets[key_of(index, args)].push_back(atom);
+    index.get(key_of(index, args)).push_back(atom);
   }
 }
 
@@ -121,10 +121,22 @@ JoinPlan Datalog::plan(const std::vector<RuleAtom>& body, const std::vector<Filt
   JoinPlan plan;
   ready_filters(plan.initial_filters);
   std::vector<bool> done(body.size(), false);
+  // A type atom over a bound variable is a membership test, not a join.
+  auto take_members = [&](std::vector<std::pair<std::uint32_t, Term>>& out) {
+    for (std::size_t a = 0; a < body.size(); ++a) {
+      if (done[a] || static_cast<int>(a) == trigger || body[a].args.size() != 1) continue;
+      const std::uint32_t p = body[a].predicate;
+      if (p >= members_.size() || members_[p].empty() || !is_bound(body[a].args[0])) continue;
+      done[a] = true;
+      out.emplace_back(p, body[a].args[0]);
+    }
+  };
+  take_members(plan.initial_members);
   if (trigger >= 0) {
     plan.has_trigger = true;
     done[trigger] = true;
     plan.trigger = make_step(static_cast<std::uint32_t>(trigger));
+    take_members(plan.trigger.members);
   }
   for (;;) {
     int best = -1;
@@ -152,6 +164,7 @@ JoinPlan Datalog::plan(const std::vector<RuleAtom>& body, const std::vector<Filt
     std::vector<std::uint8_t> positions;
     for (const auto& [pos, term] : step.bound) positions.push_back(pos);
     step.index = index_for(body[best].predicate, positions);
+    take_members(step.members);
     plan.steps.push_back(std::move(step));
   }
   return plan;
@@ -198,6 +211,7 @@ void Datalog::run() {
       bool ok = true;
       for (std::uint32_t f : trigger.plan.initial_filters) ok = ok && passes(rule.filters[f], binding);
       for (std::uint32_t f : trigger.plan.trigger.filters) ok = ok && passes(rule.filters[f], binding);
+      ok = ok && members_ok(trigger.plan.initial_members, binding) && members_ok(trigger.plan.trigger.members, binding);
       if (!ok) continue;
       auto found = [this, &rule](const std::uint32_t* b) { fire(rule, b); };
       join(trigger.plan, rule.body, rule.filters, 0, binding, found);

@@ -42,10 +42,13 @@ struct JoinStep {
   std::vector<std::pair<std::uint8_t, std::uint32_t>> binds;
   std::vector<std::pair<std::uint8_t, std::uint32_t>> repeats;
   std::vector<std::uint32_t> filters;
+  /// Type atoms whose variable this step binds, checked by a membership test instead of a join.
+  std::vector<std::pair<std::uint32_t, Term>> members;
 };
 
 struct JoinPlan {
   std::vector<std::uint32_t> initial_filters;  // on pre-bound variables only
+  std::vector<std::pair<std::uint32_t, Term>> initial_members;
   JoinStep trigger;                            // for fixpoint plans: matches the new atom
   bool has_trigger = false;
   std::vector<JoinStep> steps;
@@ -72,6 +75,7 @@ class Datalog {
                  std::uint32_t* binding, Found&& found) const {
     for (std::uint32_t f : plan.initial_filters)
       if (!passes(filters[f], binding)) return;
+    if (!members_ok(plan.initial_members, binding)) return;
     join(plan, body, filters, 0, binding, found);
   }
 
@@ -86,12 +90,57 @@ class Datalog {
     if (low_priority_.size() <= predicate) low_priority_.resize(predicate + 1, false);
     low_priority_[predicate] = true;
   }
+  /// Declares `object` a member of the unary type predicate (which must also be low priority).
+  void add_type_member(std::uint32_t predicate, std::uint32_t object) {
+    if (members_.size() <= predicate) members_.resize(predicate + 1);
+    if (members_[predicate].size() <= object) members_[predicate].resize(object + 1, 0);
+    members_[predicate][object] = 1;
+  }
 
  private:
+  /// Atoms of one predicate by the values at `positions`: an open-addressing table from the key (a hash
+  /// of the values; collisions only merge buckets, matches are verified) to a bucket of atom ids.
   struct Index {
     std::uint32_t predicate = 0;
     std::vector<std::uint8_t> positions;
-    std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> buckets;
+    std::vector<std::uint64_t> keys;
+    std::vector<std::uint32_t> slots;  // bucket + 1; 0 is empty
+    std::vector<std::vector<std::uint32_t>> buckets;
+
+    static std::size_t spread(std::uint64_t key) { return static_cast<std::size_t>(key ^ (key >> 29) ^ (key >> 47)); }
+    [[nodiscard]] const std::vector<std::uint32_t>* find(std::uint64_t key) const {
+      if (slots.empty()) return nullptr;
+      const std::size_t mask = slots.size() - 1;
+      for (std::size_t s = spread(key) & mask;; s = (s + 1) & mask) {
+        if (slots[s] == 0) return nullptr;
+        if (keys[s] == key) return &buckets[slots[s] - 1];
+      }
+    }
+    std::vector<std::uint32_t>& get(std::uint64_t key) {
+      if ((buckets.size() + 1) * 2 > slots.size()) grow();
+      const std::size_t mask = slots.size() - 1;
+      std::size_t s = spread(key) & mask;
+      for (; slots[s] != 0; s = (s + 1) & mask)
+        if (keys[s] == key) return buckets[slots[s] - 1];
+      keys[s] = key;
+      buckets.emplace_back();
+      slots[s] = static_cast<std::uint32_t>(buckets.size());
+      return buckets.back();
+    }
+    void grow() {
+      const std::size_t size = slots.empty() ? 16 : slots.size() * 2;
+      std::vector<std::uint64_t> old_keys = std::move(keys);
+      std::vector<std::uint32_t> old_slots = std::move(slots);
+      keys.assign(size, 0);
+      slots.assign(size, 0);
+      for (std::size_t i = 0; i < old_slots.size(); ++i) {
+        if (old_slots[i] == 0) continue;
+        std::size_t s = spread(old_keys[i]) & (size - 1);
+        while (slots[s] != 0) s = (s + 1) & (size - 1);
+        keys[s] = old_keys[i];
+        slots[s] = old_slots[i];
+      }
+    }
   };
   struct Trigger {
     std::uint32_t rule;
@@ -107,6 +156,14 @@ class Datalog {
     return is_constant(t) ? object_of(t) : binding[t];
   }
   bool passes(const Filter& f, const std::uint32_t* binding) const;
+  bool members_ok(const std::vector<std::pair<std::uint32_t, Term>>& members, const std::uint32_t* binding) const {
+    for (const auto& [predicate, term] : members) {
+      const std::uint32_t v = value(term, binding);
+      const std::vector<std::uint8_t>& m = members_[predicate];
+      if (v >= m.size() || m[v] == 0) return false;
+    }
+    return true;
+  }
 
   static bool match(const JoinStep& step, const std::uint32_t* args, std::uint32_t* binding) {
     for (const auto& [pos, term] : step.bound)
@@ -128,11 +185,11 @@ class Datalog {
     const Index& index = indexes_[step.index];
     std::uint64_t key = 0x84222325cbf29ce4ULL;
     for (const auto& [pos, term] : step.bound) key = (key ^ value(term, binding)) * 0x100000001b3ULL;
-    auto bucket = index.buckets.find(key);
-    if (bucket == index.buckets.end()) return;
-    (void)body;
-    for (std::uint32_t atom : bucket->second) {
-      if (!match(step, table_.args(atom), binding)) continue;
+    const std::vector<std::uint32_t>* bucket = index.find(key);
+    if (bucket == nullptr) return;
+    for (std::size_t i = 0; i < bucket->size(); ++i) {
+      if (!match(step, table_.args((*bucket)[i]), binding)) continue;
+      if (!members_ok(step.members, binding)) continue;
       bool ok = true;
       for (std::uint32_t f : step.filters)
         if (!passes(filters[f], binding)) {
@@ -152,6 +209,7 @@ class Datalog {
   std::vector<std::uint32_t> scratch_;
   std::vector<std::uint32_t> head_args_;
   std::vector<bool> low_priority_;
+  std::vector<std::vector<std::uint8_t>> members_;  // by type predicate: object -> member
   std::size_t next_ = 0;                                  // queue position in the table
 };
 

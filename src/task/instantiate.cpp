@@ -70,6 +70,8 @@ class Instantiator {
   GroundTask run() {
     const std::vector<std::uint32_t> strata = stratify(lifted_);
     register_predicates();
+    for (const LiftedAtom& a : lifted_.init)
+      if (lifted_.predicates[a.predicate].kind == PredicateKind::type) datalog_.add_type_member(a.predicate, object_of(a.args[0]));
     build_rules();
     for (const LiftedAtom& a : lifted_.init) {
       std::vector<std::uint32_t> args;
@@ -134,6 +136,12 @@ class Instantiator {
     }
   }
 
+  /// Literals over static predicates and equality are decided by the joins; these are not.
+  [[nodiscard]] bool is_dynamic(PredicateId p) const {
+    const PredicateKind kind = lifted_.predicates[p].kind;
+    return kind == PredicateKind::fluent || kind == PredicateKind::derived;
+  }
+
   static void used_action_variables(const LiftedEffect& e, std::uint32_t num_bound, std::vector<Term>& out) {
     auto visit = [&](const LiftedAtom& a) {
       for (Term t : a.args)
@@ -167,6 +175,8 @@ class Instantiator {
       for (const LiftedEffect& e : action.effects) {
         EffectPlan plan;
         add_condition(e.condition, plan.body, plan.filters);
+        for (std::uint32_t k = 0; k < e.condition.size(); ++k)
+          if (is_dynamic(e.condition[k].atom.predicate)) plan.dynamic_literals.push_back(k);
         const std::uint32_t condition_atoms = static_cast<std::uint32_t>(plan.body.size());
         for (std::uint32_t v : e.variables) {
           bool bound = false;
@@ -266,7 +276,7 @@ class Instantiator {
       const bool equal = value(args[0], binding) == value(args[1], binding);
       return equal == l.positive ? Truth::holds : Truth::fails;
     }
-    scratch_.resize(args.size());
+    if (scratch_.size() < args.size()) scratch_.resize(args.size());
     for (std::size_t i = 0; i < args.size(); ++i) scratch_[i] = value(args[i], binding);
     atom = table_.find(l.atom.predicate, scratch_.data());
     if (atom == AtomTable::npos) return l.positive ? Truth::fails : Truth::holds;
@@ -283,7 +293,7 @@ class Instantiator {
   }
 
   std::uint32_t find_atom(const LiftedAtom& a, const std::uint32_t* binding) {
-    scratch_.resize(a.args.size());
+    if (scratch_.size() < a.args.size()) scratch_.resize(a.args.size());
     for (std::size_t i = 0; i < a.args.size(); ++i) scratch_[i] = value(a.args[i], binding);
     return table_.find(a.predicate, scratch_.data());
   }
@@ -411,6 +421,7 @@ class Instantiator {
     std::vector<RuleAtom> body;
     std::vector<Filter> filters;
     JoinPlan plan;
+    std::vector<std::uint32_t> dynamic_literals;  // condition literals over fluent/derived atoms
   };
   struct ActionPlans {
     std::vector<bool> prebound;
@@ -418,6 +429,7 @@ class Instantiator {
   };
   struct TempEffect {
     std::uint32_t cond_begin, cond_end, add_begin, add_end, del_begin, del_end;
+    std::uint64_t hash;
   };
 
   std::int64_t evaluate_cost(const LiftedAction& action, const std::uint32_t* binding) {
@@ -463,6 +475,7 @@ class Instantiator {
     tfacts_.clear();
     teffects_.clear();
     for (const LiftedLiteral& l : action.precondition) {
+      if (!is_dynamic(l.atom.predicate)) continue;
       std::uint32_t atom = 0;
       const Truth t = evaluate(l, binding, atom);
       if (t == Truth::fails) return drop();
@@ -475,7 +488,7 @@ class Instantiator {
     for (std::size_t e = 0; e < action.effects.size(); ++e) {
       const LiftedEffect& effect = action.effects[e];
       const EffectPlan& plan = plans.effects[e];
-      auto found = [&](const std::uint32_t* b) { add_effect_instance(effect, b); };
+      auto found = [&](const std::uint32_t* b) { add_effect_instance(effect, plan, b); };
       datalog_.enumerate(plan.plan, plan.body, plan.filters, binding, found);
     }
     finish_operator(action_id, instance, evaluate_cost(action, binding));
@@ -485,10 +498,11 @@ class Instantiator {
 
   bool in_precondition(Literal l) const { return std::binary_search(pre_.begin(), pre_.end(), l, literal_less); }
 
-  void add_effect_instance(const LiftedEffect& effect, const std::uint32_t* binding) {
+  void add_effect_instance(const LiftedEffect& effect, const EffectPlan& plan, const std::uint32_t* binding) {
     TempEffect t{};
     t.cond_begin = static_cast<std::uint32_t>(tlits_.size());
-    for (const LiftedLiteral& l : effect.condition) {
+    for (std::uint32_t k : plan.dynamic_literals) {
+      const LiftedLiteral& l = effect.condition[k];
       std::uint32_t atom = 0;
       const Truth truth = evaluate(l, binding, atom);
       if (truth == Truth::fails) return tlits_.resize(t.cond_begin);
@@ -562,12 +576,19 @@ class Instantiator {
         effect_facts_.resize(c.add_begin);
         continue;
       }
+      c.hash = 0x5eed;
+      for (std::uint32_t k = c.cond_begin; k < c.cond_end; ++k)
+        c.hash = mix(c.hash, effect_lits_[k].fact * 2ULL + (effect_lits_[k].positive ? 1 : 0));
+      c.hash = mix(c.hash, c.add_end - c.add_begin);
+      for (std::uint32_t k = c.add_begin; k < c.del_end; ++k) c.hash = mix(c.hash, effect_facts_[k] + 1);
       canonical_.push_back(c);
     }
     auto range_less = [](auto& v, std::uint32_t ab, std::uint32_t ae, std::uint32_t bb, std::uint32_t be, auto less) {
       return std::lexicographical_compare(v.begin() + ab, v.begin() + ae, v.begin() + bb, v.begin() + be, less);
     };
+    // canonical order: by hash first (cheap), by content only to break ties
     auto effect_less = [&](const TempEffect& a, const TempEffect& b) {
+      if (a.hash != b.hash) return a.hash < b.hash;
       if (range_less(effect_lits_, a.cond_begin, a.cond_end, b.cond_begin, b.cond_end, literal_less)) return true;
       if (range_less(effect_lits_, b.cond_begin, b.cond_end, a.cond_begin, a.cond_end, literal_less)) return false;
       if (range_less(effect_facts_, a.add_begin, a.add_end, b.add_begin, b.add_end, std::less<>())) return true;
@@ -595,12 +616,7 @@ class Instantiator {
     for (FactId f : uadd_) hash = mix(hash, f);
     hash = mix(hash, 0xde1);
     for (FactId f : udel_) hash = mix(hash, f);
-    for (const TempEffect& c : canonical_) {
-      hash = mix(hash, 0xeff);
-      for (std::uint32_t k = c.cond_begin; k < c.cond_end; ++k)
-        hash = mix(hash, effect_lits_[k].fact * 2ULL + (effect_lits_[k].positive ? 1 : 0));
-      for (std::uint32_t k = c.add_begin; k < c.del_end; ++k) hash = mix(hash, effect_facts_[k] + 1);
-    }
+    for (const TempEffect& c : canonical_) hash = mix(hash, c.hash);
     if (options_.merge_duplicate_operators) {
       auto& same_hash = seen_operators_[hash];
       for (std::uint32_t other : same_hash) {
