@@ -31,13 +31,13 @@ TEST(ArticulatedGrounding, BasicModelSizes) {
   // 3 joints x 4 angles; connected (6) and angle-before (4) are static
   EXPECT_EQ(t.num_facts(), 12U);
   EXPECT_EQ(stats.static_facts, 10U);
-  EXPECT_EQ(testing::count_facts_with_prefix(t, "(connected"), 0U);
-  EXPECT_EQ(testing::count_facts_with_prefix(t, "(angle-before"), 0U);
+  EXPECT_EQ(artiplan::testing::count_facts_with_prefix(t, "(connected"), 0U);
+  EXPECT_EQ(artiplan::testing::count_facts_with_prefix(t, "(angle-before"), 0U);
   // per joint: 2 link orders x 4 start angles, for each direction; the two link orders are identical
   EXPECT_EQ(t.num_operators(), 24U);
   EXPECT_EQ(stats.duplicate_operators, 24U);
   EXPECT_EQ(t.num_conditional_effects(), 0U);
-  EXPECT_EQ(testing::count_operators(t, "increase-angle"), 12U);
+  EXPECT_EQ(artiplan::testing::count_operators(t, "increase-angle"), 12U);
   expect_one_angle_per_joint(t, 3, 4);
   EXPECT_EQ(t.goal().size(), 3U);
   EXPECT_EQ(t.initial_facts().size(), 3U);
@@ -50,9 +50,9 @@ TEST(ArticulatedGrounding, BasicModelWithoutMerging) {
   const task::Task t = ground_files(bundled("articulated/basic-domain.pddl"),
                                     bundled("articulated/basic-3joints-90.pddl"), options);
   EXPECT_EQ(t.num_operators(), 48U);
-  EXPECT_TRUE(testing::find_operator(t, "(increase-angle l0 l1 j1 d0 d90)").has_value());
-  EXPECT_TRUE(testing::find_operator(t, "(increase-angle l1 l0 j1 d0 d90)").has_value());
-  const task::OperatorView o = t.op(*testing::find_operator(t, "(increase-angle l0 l1 j1 d0 d90)"));
+  EXPECT_TRUE(artiplan::testing::find_operator(t, "(increase-angle l0 l1 j1 d0 d90)").has_value());
+  EXPECT_TRUE(artiplan::testing::find_operator(t, "(increase-angle l1 l0 j1 d0 d90)").has_value());
+  const task::OperatorView o = t.op(*artiplan::testing::find_operator(t, "(increase-angle l0 l1 j1 d0 d90)"));
   ASSERT_EQ(o.precondition.size(), 1U);  // only the fluent angle: the static ones are gone
   EXPECT_EQ(t.fact(o.precondition[0].fact).name, "(angle-joint d0 j1)");
   ASSERT_EQ(o.add.size(), 1U);
@@ -67,7 +67,7 @@ TEST(ArticulatedGrounding, ConditionalModelSizes) {
                                     bundled("articulated/conditional-3joints-90.pddl"), {}, &stats);
   EXPECT_EQ(t.num_facts(), 12U);
   EXPECT_EQ(stats.static_facts, 16U);  // + 6 affected facts
-  EXPECT_EQ(testing::count_facts_with_prefix(t, "(affected"), 0U);
+  EXPECT_EQ(artiplan::testing::count_facts_with_prefix(t, "(affected"), 0U);
   EXPECT_EQ(t.num_operators(), 24U);
   // an operator on j1 moves j2 and j3 (4 start angles each), on j2 moves j3, on j3 nothing:
   // (8 + 4 + 0) per start angle x 4 start angles x 2 directions
@@ -96,8 +96,8 @@ TEST(ArticulatedGrounding, ConditionalEffectsOfOneOperator) {
   const task::Task t = ground_files(bundled("articulated/conditional-domain.pddl"),
                                     bundled("articulated/conditional-3joints-90.pddl"));
   // Whichever link order was kept, rotating j1 up from 0 carries j2 and j3 along.
-  std::optional<task::OperatorId> id = testing::find_operator(t, "(increase-angle l0 l1 j1 d0 d90)");
-  if (!id) id = testing::find_operator(t, "(increase-angle l1 l0 j1 d0 d90)");
+  std::optional<task::OperatorId> id = artiplan::testing::find_operator(t, "(increase-angle l0 l1 j1 d0 d90)");
+  if (!id) id = artiplan::testing::find_operator(t, "(increase-angle l1 l0 j1 d0 d90)");
   ASSERT_TRUE(id.has_value());
   const task::OperatorView o = t.op(*id);
   EXPECT_EQ(o.num_effects, 8U);

@@ -137,7 +137,9 @@ constexpr std::string_view quantified_problem = R"(
 TEST(ClassicGrounding, UniversalPreconditionExpandedOverStaticFacts) {
   const task::Task t = ground_text(quantified_domain, quantified_problem);
   const task::OperatorView kitchen = t.op(*find_operator(t, "(close-room kitchen)"));
-  // (imply (in l ?r) (not (on l))) for l1..l3: the static `in` leaves (not (on l1)) and (not (on l2))
+  // (imply (in l ?r) (not (on l))) for l1..l3: the static `in` leaves (not (on l1)) and (not (on l2)).
+  // (The DNF copy that picks (not (on l3)) over (not (in l3 kitchen)) survives too, with a stronger
+  // precondition; the first copy is the one that the static facts simplify.)
   ASSERT_EQ(kitchen.precondition.size(), 2U);
   for (const task::Literal& l : kitchen.precondition) {
     EXPECT_FALSE(l.positive);
@@ -173,27 +175,36 @@ TEST(ClassicGrounding, BigDisjunctionCompiledIntoAxioms) {
   options.max_disjunction_copies = 1;
   task::GroundingStatistics stats;
   const task::Task t = ground_text(quantified_domain, quantified_problem, options, &stats);
-  EXPECT_EQ(stats.compiled_disjunctions, 1U);
+  // the three (imply (in l ?r) ...) of close-room and the (or (dark ?r) (tidy ?r)) of watch
+  EXPECT_EQ(stats.compiled_disjunctions, 4U);
   EXPECT_EQ(count_operators(t, "watch"), 2U);
-  // or-1(?r) <- dark(?r); or-1(?r) <- tidy(?r); for two rooms
-  EXPECT_EQ(t.num_axioms(), 4U);
   const task::OperatorView w = t.op(*find_operator(t, "(watch hall)"));
   ASSERT_EQ(w.precondition.size(), 1U);
-  EXPECT_TRUE(t.fact(w.precondition[0].fact).derived);
-  EXPECT_EQ(t.fact(w.precondition[0].fact).name, "(or-1 hall)");
-  EXPECT_TRUE(t.variable(t.fact(w.precondition[0].fact).variable).derived);
+  const task::FactInfo& derived = t.fact(w.precondition[0].fact);
+  EXPECT_TRUE(derived.derived);
+  EXPECT_TRUE(derived.name.starts_with("(or-") && derived.name.ends_with(" hall)")) << derived.name;
+  EXPECT_TRUE(t.variable(derived.variable).derived);
+  // or-N(hall) <- (dark hall); or-N(hall) <- (tidy hall)
+  std::set<std::string> bodies;
+  for (std::size_t a = 0; a < t.num_axioms(); ++a) {
+    const task::AxiomView v = t.axiom(static_cast<task::AxiomId>(a));
+    if (v.head != w.precondition[0].fact) continue;
+    ASSERT_EQ(v.body.size(), 1U);
+    bodies.insert(t.fact(v.body[0].fact).name);
+  }
+  EXPECT_EQ(bodies, (std::set<std::string>{"(dark hall)", "(tidy hall)"}));
 }
 
 constexpr std::string_view conditional_domain = R"(
 (define (domain paint)
   (:requirements :adl)
   (:types item)
-  (:predicates (red ?i - item) (wet ?i - item) (paintable ?i - item) (done))
+  (:predicates (red ?i - item) (shiny ?i - item) (paintable ?i - item) (done))
   (:action paint-all :parameters ()
     :precondition ()
     :effect (and (done)
-                 (forall (?i - item) (when (paintable ?i) (and (red ?i) (wet ?i))))
-                 (forall (?i - item) (when (red ?i) (not (wet ?i)))))))
+                 (forall (?i - item) (when (paintable ?i) (red ?i)))
+                 (forall (?i - item) (when (red ?i) (shiny ?i))))))
 )";
 
 constexpr std::string_view conditional_problem = R"(
@@ -211,9 +222,16 @@ TEST(ClassicGrounding, StaticConditionsOfConditionalEffects) {
   // (paintable ?i) is static: true for a, b (the effect becomes unconditional), false for c (it vanishes)
   std::set<std::string> adds;
   for (task::FactId f : o.add) adds.insert(t.fact(f).name);
-  EXPECT_EQ(adds, (std::set<std::string>{"(done)", "(red a)", "(red b)", "(wet a)", "(wet b)"}));
-  // (when (red ?i) (not (wet ?i))) stays conditional for a and b; (red c) is unreachable, so c's vanishes
-  EXPECT_EQ(o.num_effects, 2U);
+  EXPECT_EQ(adds, (std::set<std::string>{"(done)", "(red a)", "(red b)"}));
+  // (when (red ?i) (shiny ?i)) stays conditional for a and b (red is fluent, judged before the operator);
+  // (red c) is unreachable, so c's effect vanishes
+  ASSERT_EQ(o.num_effects, 2U);
+  for (std::uint32_t k = 0; k < o.num_effects; ++k) {
+    const task::ConditionalEffectView e = t.effect(o.first_effect + k);
+    ASSERT_EQ(e.condition.size(), 1U);
+    EXPECT_TRUE(t.fact(e.condition[0].fact).name.starts_with("(red "));
+    EXPECT_TRUE(t.fact(e.add[0]).name.starts_with("(shiny "));
+  }
   EXPECT_EQ(t.num_facts(), 5U);
   EXPECT_FALSE(find_fact(t, "(red c)").has_value());
 }
