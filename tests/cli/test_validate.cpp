@@ -12,7 +12,15 @@ namespace {
 
 using artiplan::testing::run_plan_solve;
 
-std::string data(const std::string& name) { return "'" + std::string(ARTIPLAN_TEST_DATA_DIR) + "/plan/" + name + "'"; }
+// Shell-quoted (appending avoids a false -Wrestrict of g++ 12 on chained string concatenation).
+std::string quoted(const std::string& path) {
+  std::string text = "'";
+  text += path;
+  text += '\'';
+  return text;
+}
+
+std::string data(const std::string& name) { return quoted(std::string(ARTIPLAN_TEST_DATA_DIR) + "/plan/" + name); }
 
 std::string blocks(const std::string& plan) {
   return "validate " + data("blocksworld-domain.pddl") + " " + data("blocksworld-problem.pddl") + " " + plan;
@@ -29,7 +37,7 @@ class TemporaryPlan {
   ~TemporaryPlan() { std::filesystem::remove(path_); }
   TemporaryPlan(const TemporaryPlan&) = delete;
   TemporaryPlan& operator=(const TemporaryPlan&) = delete;
-  [[nodiscard]] std::string arg() const { return "'" + path_.string() + "'"; }
+  [[nodiscard]] std::string arg() const { return quoted(path_.string()); }
 
  private:
   static inline int counter_ = 0;
