@@ -6,6 +6,7 @@
 #include "artiplan/articulated/encoding.hpp"
 #include "artiplan/pddl/parser.hpp"
 #include "artiplan/perception/problem.hpp"
+#include "artiplan/pipeline/collision.hpp"
 #include "artiplan/plan/plan_file.hpp"
 #include "artiplan/plan/validator.hpp"
 #include "artiplan/task/grounder.hpp"
@@ -47,7 +48,24 @@ class Planner {
                                                         replan == 0 ? "perceived" : "replan-" + std::to_string(replan));
     const pddl::Problem problem = pddl::load_problem_string(record.problem_pddl, domain_, "<perceived problem>");
     const task::Task task = task::ground(domain_, problem);
-    const search::SearchResult result = search::solve(task, config_.search);
+    search::SearchOptions options = config_.search;
+    if (config_.collision_free || config_.workspace.bounded()) {
+      // The object lies on the table: configurations where it would lie on itself are not states of the world,
+      // and those that leave the workspace could be neither seen nor reached.
+      const articulated::ArticulatedObject object = config_.object.object;
+      const double clearance = config_.collision_free ? config_.link_clearance_m : -1;
+      const LoopConfig::Workspace workspace = config_.workspace;
+      options.pruner = configuration_pruner(
+          task, config_.perception.model, object.num_links(),
+          [object, clearance, workspace](const std::vector<double>& absolute) {
+            if (clearance >= 0 && self_colliding(object, absolute, clearance)) return false;
+            if (!workspace.bounded()) return true;
+            for (const articulated::Point2& p : articulated::chain_points(object, absolute))
+              if (!workspace.contains(p.x, p.y)) return false;
+            return true;
+          });
+    }
+    const search::SearchResult result = search::solve(task, options);
     record.engine = result.engine;
     record.statistics = result.statistics;
     if (result.status != search::Status::solved)

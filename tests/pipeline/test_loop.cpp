@@ -7,6 +7,7 @@
 #include "artiplan/articulated/object_file.hpp"
 #include "artiplan/perception/camera.hpp"
 #include "artiplan/perception/render.hpp"
+#include "artiplan/pipeline/collision.hpp"
 #include "artiplan/pipeline/executor.hpp"
 #include "artiplan/pipeline/loop.hpp"
 #include "artiplan/pipeline/storyboard.hpp"
@@ -20,10 +21,11 @@ const std::string source = ARTIPLAN_SOURCE_DIR;
 
 LoopConfig three_link_config(articulated::Model model) {
   LoopConfig config;
-  config.object = articulated::load_object_description(source + "/tests/data/perception/three_links.json");
-  config.camera = perception::load_camera_description(source + "/tests/data/perception/camera_small.json");
+  config.object = articulated::load_object_description(source + "/tests/data/pipeline/three_links.json");
+  config.camera = perception::load_camera_description(source + "/tests/data/pipeline/camera_wide.json");
   config.perception.model = model;
   config.perception.granularity_deg = 90;
+  config.scene.table.x = 0.5;  // the object close in front of the robot, well inside both arms' reach
   config.arms = robot::make_arms(robot::RobotModel::from_file(source + "/robots/baxter.urdf"), config.scene);
   config.domains_directory = source + "/domains";
   config.search.limits.time_seconds = 20;
@@ -33,14 +35,14 @@ LoopConfig three_link_config(articulated::Model model) {
 TEST(Loop, ReachesTheGoalWithoutReplanningWhenNothingDisturbs) {
   for (articulated::Model model : {articulated::Model::basic, articulated::Model::conditional}) {
     LoopConfig config = three_link_config(model);
-    config.goal_steps = {1, 1, 0};  // 90, 90, 0
-    SimulatedExecutor executor(config.object, config.camera, {0, 0, 0});
+    config.goal_steps = {1, 0, 3};  // 90, 0, 270
+    SimulatedExecutor executor(config.object, config.camera, {0, 90, 180});
     const LoopResult result = run_loop(config, executor);
     EXPECT_TRUE(result.goal_reached) << result.reason;
     EXPECT_EQ(result.replans, 0U);
     ASSERT_EQ(result.plans.size(), 1U);
     EXPECT_EQ(result.plans[0].steps.size(), result.plans[0].optimal_length);
-    EXPECT_EQ(result.initial_steps, (std::vector<int>{0, 0, 0}));
+    EXPECT_EQ(result.initial_steps, (std::vector<int>{0, 1, 2}));
     EXPECT_EQ(result.final_steps, config.goal_steps);
     for (const LogEntry& e : result.log) EXPECT_TRUE(e.agrees);
     // The world really is at the goal.
@@ -52,10 +54,10 @@ TEST(Loop, ReachesTheGoalWithoutReplanningWhenNothingDisturbs) {
 
 TEST(Loop, NoticesADisturbanceReplansAndReachesTheGoal) {
   LoopConfig config = three_link_config(articulated::Model::conditional);
-  config.goal_steps = {1, 2, 1};  // 90, 180, 90
+  config.goal_steps = {1, 0, 3};  // 90, 0, 270
   SimulatorOptions simulator;
   simulator.disturbances.push_back({1, 3, -90});  // after the first step, l3 is knocked back by 90°
-  SimulatedExecutor executor(config.object, config.camera, {0, 0, 0}, simulator);
+  SimulatedExecutor executor(config.object, config.camera, {0, 90, 180}, simulator);
   const LoopResult result = run_loop(config, executor);
   EXPECT_TRUE(result.goal_reached) << result.reason;
   EXPECT_GE(result.replans, 1U);
@@ -69,11 +71,11 @@ TEST(Loop, NoticesADisturbanceReplansAndReachesTheGoal) {
 
 TEST(Loop, GivesUpAfterTheReplanBudget) {
   LoopConfig config = three_link_config(articulated::Model::conditional);
-  config.goal_steps = {1, 1, 1};
+  config.goal_steps = {1, 0, 3};
   config.max_replans = 0;
   SimulatorOptions simulator;
-  simulator.disturbances.push_back({1, 1, 180});
-  SimulatedExecutor executor(config.object, config.camera, {0, 0, 0}, simulator);
+  simulator.disturbances.push_back({1, 3, -90});
+  SimulatedExecutor executor(config.object, config.camera, {0, 90, 180}, simulator);
   const LoopResult result = run_loop(config, executor);
   EXPECT_FALSE(result.goal_reached);
   EXPECT_NE(result.reason.find("replans"), std::string::npos) << result.reason;
@@ -81,7 +83,7 @@ TEST(Loop, GivesUpAfterTheReplanBudget) {
 
 TEST(Loop, AnImageWithoutTagsIsAPerceptionError) {
   LoopConfig config = three_link_config(articulated::Model::conditional);
-  config.goal_steps = {1, 1, 0};
+  config.goal_steps = {1, 0, 3};
   SimulatorOptions simulator;
   simulator.first_image = cv::Mat(config.camera.height, config.camera.width, CV_8UC1, cv::Scalar(128));
   SimulatedExecutor executor(config.object, config.camera, {0, 0, 0}, simulator);
@@ -90,9 +92,10 @@ TEST(Loop, AnImageWithoutTagsIsAPerceptionError) {
 
 TEST(Loop, AnObjectOutOfTheArmsReachIsReportedAsUnreachable) {
   LoopConfig config = three_link_config(articulated::Model::conditional);
-  config.goal_steps = {1, 1, 0};
+  config.goal_steps = {1, 0, 3};
   config.scene.table.x = 3.0;  // the table three metres away
-  SimulatedExecutor executor(config.object, config.camera, {0, 0, 0});
+  config.arms = robot::make_arms(robot::RobotModel::from_file(source + "/robots/baxter.urdf"), config.scene);
+  SimulatedExecutor executor(config.object, config.camera, {0, 90, 180});
   try {
     run_loop(config, executor);
     FAIL() << "expected LoopError";
@@ -105,7 +108,7 @@ TEST(Loop, AnObjectOutOfTheArmsReachIsReportedAsUnreachable) {
 TEST(Loop, AGoalOfTheWrongSizeIsBadInput) {
   LoopConfig config = three_link_config(articulated::Model::basic);
   config.goal_steps = {1, 1};
-  SimulatedExecutor executor(config.object, config.camera, {0, 0, 0});
+  SimulatedExecutor executor(config.object, config.camera, {0, 90, 180});
   try {
     run_loop(config, executor);
     FAIL() << "expected LoopError";
@@ -114,9 +117,19 @@ TEST(Loop, AGoalOfTheWrongSizeIsBadInput) {
   }
 }
 
+TEST(Collision, CrossingAndFoldedLinksCollideAStraightChainDoesNot) {
+  articulated::ArticulatedObject object;
+  object.link_lengths = {0.2, 0.2, 0.2, 0.2};
+  EXPECT_FALSE(self_colliding(object, {0, 0, 0, 0}));
+  EXPECT_FALSE(self_colliding(object, {0, 90, 180, 180}, 0.02));   // a U: l1 and l3 are 0.2 apart
+  EXPECT_TRUE(self_colliding(object, {0, 180, 0, 0}));             // l2 folded back onto l1
+  EXPECT_TRUE(self_colliding(object, {0, 90, 180, 270}, 0.02));    // a closed square: l4 ends on j1
+  EXPECT_TRUE(self_colliding(object, {0, 120, 240, 0}, 0.02));     // l3 crosses l1 region
+}
+
 TEST(Storyboard, DrawsOnePanelPerStepAndTheEnd) {
   const articulated::ObjectDescription object =
-      articulated::load_object_description(source + "/tests/data/perception/three_links.json");
+      articulated::load_object_description(source + "/tests/data/pipeline/three_links.json");
   std::vector<articulated::DecodedStep> steps(2);
   steps[0].rotation = {2, +1, 90};
   steps[0].absolute_after = {0, 90, 90};

@@ -49,6 +49,18 @@ struct LoopConfig {
   std::string domains_directory;              ///< where domains/articulated/*.pddl are
   std::size_t max_replans = 3;
   std::size_t max_steps = 1000;               ///< executed steps, all plans together (a safety net)
+  /// Plan only through configurations where the object does not lie on itself (a search pruner).
+  bool collision_free = true;
+  double link_clearance_m = 0.02;             ///< half a link's width, for the collision test
+  /// Where the object may go on the table (table frame, metres): seen by the camera and within the arms' reach.
+  /// Plans keep every joint and the free end inside it. Empty (min > max): anywhere.
+  struct Workspace {
+    double min_x = 1, max_x = -1, min_y = 1, max_y = -1;
+    [[nodiscard]] bool bounded() const { return min_x <= max_x && min_y <= max_y; }
+    [[nodiscard]] bool contains(double x, double y) const {
+      return !bounded() || (x >= min_x && x <= max_x && y >= min_y && y <= max_y);
+    }
+  } workspace;
 };
 
 /// One plan made during the run (the first, then one per replan).
