@@ -11,7 +11,13 @@
 namespace artiplan::plan {
 namespace {
 
-std::string angle(int steps) { return "d" + std::to_string(((steps % 4) + 4) % 4 * 90); }
+// Names by appending: g++ 12 warns falsely (-Wrestrict) on "x" + std::to_string(n).
+std::string named(const char* prefix, int number) {
+  std::string name = prefix;
+  name += std::to_string(number);
+  return name;
+}
+std::string angle(int steps) { return named("d", ((steps % 4) + 4) % 4 * 90); }
 
 TEST(ArticulatedWalk, ConditionalModelMatchesTheChainRotation) {
   const testing::LoadedTask task =
@@ -25,11 +31,11 @@ TEST(ArticulatedWalk, ConditionalModelMatchesTheChainRotation) {
     const int joint = static_cast<int>(random() % 3);  // j1..j3 between l{joint} and l{joint+1}
     const bool increase = random() % 2 == 0;
     const bool downstream_first = random() % 2 == 0;
-    const std::string near = "l" + std::to_string(joint);
-    const std::string far = "l" + std::to_string(joint + 1);
+    const std::string near = named("l", joint);
+    const std::string far = named("l", joint + 1);
     const int delta = increase ? 1 : -1;
     const PlanStep action{increase ? "increase-angle" : "decrease-angle",
-                          {downstream_first ? far : near, downstream_first ? near : far, "j" + std::to_string(joint + 1),
+                          {downstream_first ? far : near, downstream_first ? near : far, named("j", joint + 1),
                            angle(orientation[joint]), angle(orientation[joint] + delta)},
                           {}};
     ASSERT_TRUE(executor.apply(action).applied()) << action.str();
@@ -37,7 +43,7 @@ TEST(ArticulatedWalk, ConditionalModelMatchesTheChainRotation) {
 
     std::vector<std::string> expected;
     for (std::size_t j = 0; j < orientation.size(); ++j)
-      expected.push_back("(angle-joint " + angle(orientation[j]) + " j" + std::to_string(j + 1) + ")");
+      expected.push_back("(angle-joint " + angle(orientation[j]) + " " + named("j", static_cast<int>(j) + 1) + ")");
     std::vector<std::string> actual;
     for (const std::string& atom : executor.state().atoms)
       if (atom.rfind("(angle-joint ", 0) == 0) actual.push_back(atom);
