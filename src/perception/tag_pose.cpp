@@ -66,11 +66,6 @@ double rms_reprojection(const std::array<cv::Point3d, 4>& object, const std::arr
   return std::sqrt(sum / 4);
 }
 
-double angle_between_deg(const cv::Vec3d& a, const cv::Vec3d& b) {
-  const double c = a.dot(b) / (cv::norm(a) * cv::norm(b));
-  return std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / kPi;
-}
-
 }  // namespace
 
 std::array<cv::Point2d, 4> undistorted_corners(const TagDetection& detection, const CameraDescription& camera) {
@@ -153,11 +148,23 @@ TablePlaneTag locate_on_table(const TagDetection& detection, const CameraDescrip
                    0};
   result.reprojection_px = rms_reprojection(on_table, image, pose.rotation, pose.translation, camera);
 
-  const TagPose3 own = estimate_tag_pose3(detection, camera, tag_size_m);
-  const cv::Vec3d tag_normal(own.rotation(0, 2), own.rotation(1, 2), own.rotation(2, 2));    // into the tag
-  const cv::Vec3d table_down(-pose.rotation(0, 2), -pose.rotation(1, 2), -pose.rotation(2, 2));  // into the table
-  result.tilt_deg = angle_between_deg(tag_normal, table_down);
-  result.height_m = (to_table * (own.translation - pose.translation))[2];
+  // Out of the plane: a flat tag back-projects to the square it is; a tilted one to a foreshortened quadrilateral,
+  // a raised one to a larger square. The least-squares affine map from the ideal square onto the back-projected
+  // corners tells both: its singular values are cos(tilt)-related in ratio, and the scale grows with the height.
+  cv::Matx22d spread = cv::Matx22d::zeros();
+  for (int i = 0; i < 4; ++i) {
+    const cv::Vec2d offset(q[i][0] - result.pose.x, q[i][1] - result.pose.y);
+    const cv::Vec2d ideal(local[i][0] * c - local[i][1] * s, local[i][0] * s + local[i][1] * c);
+    spread += cv::Matx22d(offset[0] * ideal[0], offset[0] * ideal[1], offset[1] * ideal[0], offset[1] * ideal[1]);
+  }
+  const cv::Matx22d affine = spread * (1.0 / (4 * h * h));
+  cv::Mat singular;
+  cv::SVD::compute(cv::Mat(affine), singular, cv::SVD::NO_UV);
+  const double large = singular.at<double>(0), small = singular.at<double>(1);
+  result.tilt_deg = large > 0 ? std::acos(std::clamp(small / large, 0.0, 1.0)) * 180.0 / kPi : 90.0;
+  const double scale = std::sqrt(std::max(0.0, large * small));
+  const double range = cv::norm(cv::Vec3d(result.pose.x, result.pose.y, 0) - centre);
+  result.height_m = scale > 0 ? range * (1.0 - 1.0 / scale) : 0.0;
   return result;
 }
 

@@ -48,7 +48,7 @@ TEST_F(PerceptionCli, RenderThenPerceiveWritesTheProblem) {
 
 TEST_F(PerceptionCli, ProblemGoesToStandardOutputWithoutOutputFile) {
   const std::string scene = render("0,90,0", "scene.png");
-  const std::string goal = render("0,0,0", "goal.png");
+  const std::string goal = render("0,90,180", "goal.png");
   const auto r = run_plan_solve("perceive '" + scene + "' " + kObject + " --model basic --granularity 90 --goal-image '" +
                                 goal + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;

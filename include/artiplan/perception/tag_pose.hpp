@@ -36,8 +36,11 @@ struct TablePlaneTag {
   articulated::Pose2 pose;      ///< centre (metres) and heading of the tag's drawn x axis (degrees, CCW from x)
   double edge_m = 0;            ///< mean edge length of the back-projected square (metres)
   double reprojection_px = 0;   ///< RMS of detected corners against the ideal square of the given size on the plane
-  double tilt_deg = 0;          ///< angle between the tag's own normal (from its 3-D pose) and the table normal
-  double height_m = 0;          ///< height of the tag's 3-D centre above the table plane
+  /// Out-of-plane tilt implied by the foreshortening of the back-projected square (its affine fit's singular
+  /// values: cos(tilt) = smaller / larger). A single small tag's own 3-D pose is too ambiguous for this.
+  double tilt_deg = 0;
+  /// Height above the table implied by the back-projected square's scale against the nominal size.
+  double height_m = 0;
 };
 
 /// Throws std::invalid_argument when a corner's ray misses the table (a camera looking away from it).
