@@ -2,6 +2,7 @@
 // planner core, validates every plan, and writes results.csv, results.md and SVG plots.
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
   std::string domains = ARTIPLAN_SOURCE_DOMAINS;
   std::string fig7_engine = "auto";
   int instances = 3;
+  std::string from_csv;
   app.add_option("--time-limit", run_options.time_limit_seconds, "seconds per search")->capture_default_str();
   app.add_option("--memory-limit", run_options.memory_limit_mib, "MiB per search")->capture_default_str();
   app.add_option("--series", series_list, "comma-separated: fig6, fig7, basic, large")->capture_default_str();
@@ -45,6 +47,7 @@ int main(int argc, char** argv) {
   app.add_option("--fig7-engine", fig7_engine, "engine drawn in the Fig. 7 plot")->capture_default_str();
   app.add_option("--domains", domains, "directory of the bundled domains")->capture_default_str();
   app.add_option("-o,--out", out_directory, "output directory")->capture_default_str();
+  app.add_option("--from-csv", from_csv, "redraw results.md and the plots from this CSV instead of running");
   CLI11_PARSE(app, argc, argv);
 
   std::vector<std::string> engines = split(engine_list);
@@ -52,6 +55,18 @@ int main(int argc, char** argv) {
     for (const auto& info : artiplan::search::engines()) engines.push_back(info.name);
   try {
     std::filesystem::create_directories(out_directory);
+    if (!from_csv.empty()) {
+      const std::vector<RunRecord> records = read_csv(from_csv);
+      std::vector<std::string> seen;
+      for (const RunRecord& r : records)
+        if (std::find(seen.begin(), seen.end(), r.engine) == seen.end()) seen.push_back(r.engine);
+      if (engine_list.empty()) engines = seen;
+      std::ofstream(out_directory + "/results.md", std::ios::trunc)
+          << markdown_report(records, engines, "Redrawn from " + from_csv + ".");
+      for (const std::string& name : write_plots(records, engines, fig7_engine, out_directory))
+        std::cerr << "wrote " << out_directory << "/" << name << "\n";
+      return 0;
+    }
     const Domains parsed = load_domains(domains);
     std::ofstream csv(out_directory + "/results.csv", std::ios::trunc);
     if (!csv) throw std::runtime_error("cannot write " + out_directory + "/results.csv");
@@ -73,7 +88,7 @@ int main(int argc, char** argv) {
                   << instance.granularity_deg << " deg, #" << instance.instance << " ..." << std::flush;
         for (RunRecord& r : run_instance(parsed, instance, engines, skip, run_options)) {
           csv << csv_row(r) << std::flush;
-          const bool out_of_resources = r.status == "time_limit" || r.status == "memory_limit";
+          const bool out_of_resources = r.status == "time limit" || r.status == "memory limit";
           solved_at[{line.first, line.second, instance.joints}][r.engine] += !out_of_resources;
           records.push_back(std::move(r));
         }

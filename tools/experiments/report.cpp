@@ -121,6 +121,49 @@ std::string csv_row(const RunRecord& r) {
   return row.str();
 }
 
+std::vector<RunRecord> read_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::vector<RunRecord> records;
+  std::string line;
+  std::getline(in, line);  // header
+  for (std::size_t number = 2; std::getline(in, line); ++number) {
+    // The message is the last field and the only quoted one.
+    const auto quote = line.find(",\"");
+    if (quote == std::string::npos) throw std::runtime_error(path + ":" + std::to_string(number) + ": no message field");
+    std::vector<std::string> f;
+    std::stringstream fields(line.substr(0, quote));
+    for (std::string field; std::getline(fields, field, ',');) f.push_back(field);
+    if (f.size() != 18) throw std::runtime_error(path + ":" + std::to_string(number) + ": expected 19 fields");
+    RunRecord r;
+    try {
+      r.instance.series = f[0];
+      r.instance.model = f[1] == "basic" ? articulated::Model::basic : articulated::Model::conditional;
+      r.instance.joints = std::stoul(f[2]);
+      r.instance.granularity_deg = std::stoi(f[3]);
+      r.instance.instance = std::stoi(f[4]);
+      r.instance.seed = std::stoull(f[5]);
+      r.engine = f[6];
+      r.status = f[7];
+      r.valid = f[8] == "1";
+      r.ground_seconds = std::stod(f[9]);
+      r.search_seconds = std::stod(f[10]);
+      r.total_seconds = std::stod(f[11]);
+      r.expanded = std::stoull(f[12]);
+      r.generated = std::stoull(f[13]);
+      r.plan_length = std::stoul(f[14]);
+      r.optimal_length = std::stoul(f[15]);
+      r.operators = std::stoul(f[16]);
+      r.conditional_effects = std::stoul(f[17]);
+    } catch (const std::logic_error&) {
+      throw std::runtime_error(path + ":" + std::to_string(number) + ": malformed number");
+    }
+    r.message = line.substr(quote + 2, line.size() >= quote + 3 ? line.size() - quote - 3 : 0);
+    records.push_back(std::move(r));
+  }
+  return records;
+}
+
 std::string markdown_report(const std::vector<RunRecord>& records, const std::vector<std::string>& engines,
                             const std::string& settings) {
   const auto cells = aggregate(records);

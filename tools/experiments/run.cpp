@@ -120,7 +120,7 @@ std::vector<RunRecord> run_instance(const Domains& domains, const InstanceSpec& 
         r.valid = check_plan(domain, problem, decoded, task, result.plan, r.message);
       }
     } catch (const std::bad_alloc&) {
-      r.status = "memory_limit";
+      r.status = "memory limit";
       r.message = "out of memory";
     } catch (const std::exception& e) {
       r.status = "error";

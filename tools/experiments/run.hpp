@@ -13,7 +13,7 @@ namespace artiplan::experiments {
 struct RunRecord {
   InstanceSpec instance;
   std::string engine;
-  std::string status;         ///< solved, time_limit, memory_limit, unsolvable, unsupported, skipped, error
+  std::string status;         ///< search::to_string of the status (solved, time limit, ...), or skipped, error
   bool valid = false;         ///< the plan passed the lifted validator and decodes to the goal configuration
   double ground_seconds = 0;  ///< parse + ground (shared by the engines of one instance)
   double search_seconds = 0;
