@@ -8,7 +8,14 @@ namespace artiplan::robot {
 std::vector<Arm> make_arms(const RobotModel& model, const Scene& scene) {
   std::vector<Arm> arms;
   for (const ArmSpec& spec : scene.arms) {
-    Arm arm{spec.name, model.chain(spec.base_link, spec.tip_link), {}};
+    Arm arm{spec.name, {}, {}};
+    try {
+      arm.chain = model.chain(spec.base_link, spec.tip_link);
+    } catch (const RobotModelError& error) {
+      // Name the arm: with another robot's URDF the culprit is often the scene's (default, Baxter) arms.
+      throw RobotModelError(std::string(error.what()) + " (arm '" + spec.name + "' of the scene: " + spec.base_link +
+                            " to " + spec.tip_link + ")");
+    }
     arm.start = arm.chain.clamped(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(arm.chain.dof())));
     const std::vector<std::string> names = arm.chain.joint_names();
     for (const auto& [joint, value] : spec.start) {

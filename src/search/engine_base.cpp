@@ -24,8 +24,9 @@ std::optional<Status> LimitGuard::check_now(std::size_t bytes_in_use) {
     observer_->on_progress(statistics_);
   }
   if (std::chrono::duration<double>(now - start_).count() >= time_limit_) return Status::time_limit;
-  // Stop before the limit: the next doubling of a pool could overshoot it, so keep a quarter in reserve.
-  if (memory_limit_bytes_ != 0 && bytes + bytes / 4 >= memory_limit_bytes_) return Status::memory_limit;
+  // Stop before the limit: pools grow by doubling between two checks, so stop when one more doubling of
+  // everything would reach it.
+  if (memory_limit_bytes_ != 0 && 2 * bytes >= memory_limit_bytes_) return Status::memory_limit;
   return std::nullopt;
 }
 

@@ -54,7 +54,11 @@ struct Fixture {
     std::vector<double> absolute = initial;
     for (const articulated::Rotation& rotation : rotations) {
       absolute = articulated::apply_rotation(absolute, rotation);
-      result.push_back({{"rotate-j" + std::to_string(rotation.joint), {}}, rotation, absolute});
+      articulated::DecodedStep step;
+      step.action.name = "rotate-j" + std::to_string(rotation.joint);
+      step.rotation = rotation;
+      step.absolute_after = absolute;
+      result.push_back(std::move(step));
     }
     return result;
   }

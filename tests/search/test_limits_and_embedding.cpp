@@ -14,18 +14,27 @@ namespace artiplan::search {
 namespace {
 
 /// 2^n reachable states, goal unreachable: a search that only a limit can stop.
-task::Task huge_unsolvable_task(int n) {
+task::Task huge_unsolvable_task(int n, bool isolated_goal = false) {
   task::TaskBuilder b;
   std::vector<task::FactId> bits;
   for (int i = 0; i < n; ++i) bits.push_back(b.add_fact("bit" + std::to_string(i)));
   const task::FactId never = b.add_fact("never");
   for (int i = 0; i < n; ++i) {
     b.begin_operator("toggle", {std::to_string(i)}, 1);
+    if (i > 0) b.add_precondition({bits[i - 1], true});  // links the bits: no independent parts
     const task::Literal on[] = {{bits[i], true}}, off[] = {{bits[i], false}};
     const task::FactId bit[] = {bits[i]};
     b.add_conditional_effect(on, {}, bit);
     b.add_conditional_effect(off, bit, {});
-    if (i > 0) b.add_precondition({bits[i - 1], true});  // links the bits: no independent parts
+  }
+  // "never" needs bit0 both true and false: reachable in the delete relaxation (so heuristics see no dead end),
+  // impossible in fact.
+  // With isolated_goal, no operator mentions "never": the goal forms an independent part of its own.
+  if (!isolated_goal) {
+    b.begin_operator("finish", {}, 1);
+    b.add_precondition({bits[0], true});
+    b.add_precondition({bits[0], false});
+    b.add_effect(never, true);
   }
   b.set_initial({bits[0]});
   b.set_goal({{never, true}});
@@ -37,12 +46,21 @@ TEST(Limits, TimeLimitGivesTimeLimitStatus) {
   for (const char* name : {"bfs", "astar", "gbfs", "bfws", "auto"}) {
     SearchOptions options;
     options.engine = name;
-    options.heuristic = std::string(name) == "astar" ? "blind" : "";
     options.limits.time_seconds = 0.2;
+    options.decompose = false;  // else the goal's part alone shows at once that no plan exists
     const SearchResult r = solve(t, options);
     EXPECT_EQ(r.status, Status::time_limit) << name << ": " << r.message;
     EXPECT_TRUE(r.plan.empty());
   }
+}
+
+TEST(Limits, IndependentPartsShowUnsolvabilityAtOnce) {
+  const task::Task t = huge_unsolvable_task(40, true);
+  SearchOptions options;
+  options.engine = "bfs";
+  const SearchResult r = solve(t, options);
+  EXPECT_EQ(r.status, Status::unsolvable);
+  EXPECT_LT(r.statistics.expanded, 10U);
 }
 
 TEST(Limits, MemoryLimitGivesMemoryLimitStatus) {
@@ -51,6 +69,7 @@ TEST(Limits, MemoryLimitGivesMemoryLimitStatus) {
     SearchOptions options;
     options.engine = name;
     options.limits.memory_mib = 8;
+    options.decompose = false;
     const SearchResult r = solve(t, options);
     EXPECT_EQ(r.status, Status::memory_limit) << name << ": " << r.message;
     EXPECT_LT(r.statistics.peak_memory_bytes, 8U << 20);

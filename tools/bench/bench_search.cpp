@@ -73,15 +73,7 @@ std::vector<int> parse_list(const std::string& text) {
   return values;
 }
 
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read " + path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-int articulated(const std::vector<std::string>& args) {
+int run_articulated(const std::vector<std::string>& args) {
   std::string domains = "domains", engine = "auto", model_name = "conditional";
   double limit = 30;
   int seeds = 3;
@@ -202,7 +194,7 @@ int main(int argc, char** argv) try {
   }
   const std::string mode = argv[1];
   const std::vector<std::string> args(argv + 2, argv + argc);
-  if (mode == "articulated") return articulated(args);
+  if (mode == "articulated") return run_articulated(args);
   if (mode == "ipc") return ipc(args);
   std::cerr << "unknown mode " << mode << "\n";
   return 2;
