@@ -1,0 +1,1 @@
+(define (problem any) (:domain broken) (:init (p)) (:goal (not (p))))
