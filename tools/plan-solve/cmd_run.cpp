@@ -26,7 +26,8 @@ using nlohmann::json;
 
 struct RunArguments {
   std::string image, object, camera, scene, goal_angles, goal_image, model = "conditional", engine = "auto", out = "run";
-  std::string robot;
+  std::string robot, workspace;
+  bool allow_collisions = false;
   int granularity = 90;
   double time_limit = 60;
   std::vector<std::string> disturbances;
@@ -35,7 +36,7 @@ struct RunArguments {
 };
 
 std::vector<double> parse_angles(const std::string& text) {
-  std::vector<double> angles;
+  std::vector<double> angles;  // also used for other comma-separated numbers
   std::stringstream in(text);
   std::string item;
   while (std::getline(in, item, ',')) {
@@ -151,6 +152,14 @@ int run(const RunArguments& args) {
     config.search.limits.time_seconds = args.time_limit;
     config.domains_directory = domains_directory();
     config.max_replans = args.max_replans;
+    config.collision_free = !args.allow_collisions;
+    if (!args.workspace.empty()) {
+      const std::vector<double> w = parse_angles(args.workspace);
+      if (w.size() != 4 || w[0] >= w[1] || w[2] >= w[3])
+        throw std::invalid_argument("--workspace wants MIN_X,MAX_X,MIN_Y,MAX_Y (metres, table frame), not " +
+                                    args.workspace);
+      config.workspace = {w[0], w[1], w[2], w[3]};
+    }
   } catch (const std::exception& e) {
     std::cerr << "plan-solve run: error: " << e.what() << "\n";
     return exit_bad_input;
@@ -314,6 +323,10 @@ Command run_command() {
         app.add_option("--actuation-noise", args->actuation_sigma, "σ of the rotation error, degrees");
         app.add_option("--max-replans", args->max_replans, "replans before giving up")->capture_default_str();
         app.add_option("--robot", args->robot, "URDF of the robot (default: the bundled Baxter)");
+        app.add_option("--workspace", args->workspace,
+                       "MIN_X,MAX_X,MIN_Y,MAX_Y: table area (m) plans keep the object in (seen and reachable)");
+        app.add_flag("--allow-self-collision", args->allow_collisions,
+                     "let plans pass through configurations where the object lies on itself");
         app.add_option("--out", args->out, "output directory")->capture_default_str();
         return [args] { return run(*args); };
       }};
