@@ -1,9 +1,12 @@
 // Plan steps to joint targets: the arm assignment, the waypoints and their IK.
 #include "artiplan/robot/targets.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <optional>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 
@@ -32,31 +35,123 @@ FailureReason reason_of(IkStatus status) {
   return status == IkStatus::joint_limits ? FailureReason::joint_limits : FailureReason::out_of_reach;
 }
 
-/// IK along the goals, each seeded from the previous solution. The move to the first goal is a free transit;
-/// after it, any joint changing by more than max_joint_step between goals is a discontinuity.
-ArmPlan follow(const Arm& arm, const Eigen::VectorXd& from, const std::vector<WaypointGoal>& goals,
-               const Scene& scene, const IkOptions& ik, const std::string& role, std::size_t link) {
+/// IK for a grasped move from `previous` (the solution for the last goal) to `goal`, keeping the arm on its branch:
+/// first seeded directly; when that fails or jumps, by continuation — the pose interpolated from the last goal in
+/// small steps, each seeded from the one before and without random restarts (which would change branch).
+std::optional<FailureReason> continue_to(const Arm& arm, const Eigen::VectorXd& previous, const WaypointGoal& last,
+                                         const WaypointGoal& goal, const Scene& scene, const IkOptions& ik,
+                                         Eigen::VectorXd& solution) {
+  const IkResult direct = solve_ik(arm.chain, top_down_pose(goal.position, goal.yaw_deg), previous, ik);
+  const double limit = scene.grasp.max_joint_step;
+  if (direct.ok() && (direct.q - previous).cwiseAbs().maxCoeff() <= limit) {
+    solution = direct.q;
+    return std::nullopt;
+  }
+  IkOptions local = ik;
+  local.restarts = 0;
+  local.classify_failure = false;
+  constexpr int substeps = 8;
+  Eigen::VectorXd q = previous;
+  bool ok = true;
+  for (int k = 1; k <= substeps && ok; ++k) {
+    const double t = static_cast<double>(k) / substeps;
+    const Eigen::Vector3d position = (1 - t) * last.position + t * goal.position;
+    const double yaw = (1 - t) * last.yaw_deg + t * goal.yaw_deg;
+    const IkResult step = solve_ik(arm.chain, top_down_pose(position, yaw), q, local);
+    ok = step.ok();
+    if (ok) q = step.q;
+  }
+  if (ok && (q - previous).cwiseAbs().maxCoeff() <= limit) {
+    solution = q;
+    return std::nullopt;
+  }
+  if (!direct.ok()) return reason_of(direct.status);
+  return FailureReason::discontinuity;
+}
+
+/// IK along the goals from the configuration `entry` that reaches the first one (the move there is a free
+/// transit); after it, every move is grasped and must stay continuous (no joint changing by more than
+/// max_joint_step between goals).
+ArmPlan follow_from(const Arm& arm, const Eigen::VectorXd& from, const Eigen::VectorXd& entry,
+                    const std::vector<WaypointGoal>& goals, const Scene& scene, const IkOptions& ik,
+                    const std::string& role, std::size_t link) {
   ArmPlan plan;
-  Eigen::VectorXd previous = from;
-  for (std::size_t i = 0; i < goals.size(); ++i) {
+  plan.motion = (entry - from).cwiseAbs().sum();
+  plan.waypoints.push_back(Waypoint{goals[0].kind, goals[0].closed, gripper_pose(arm.chain, entry), entry});
+  plan.progress = 1;
+  Eigen::VectorXd previous = entry;
+  for (std::size_t i = 1; i < goals.size(); ++i) {
     const WaypointGoal& goal = goals[i];
-    const IkResult solution = solve_ik(arm.chain, top_down_pose(goal.position, goal.yaw_deg), previous, ik);
-    std::optional<FailureReason> reason;
-    if (!solution.ok())
-      reason = reason_of(solution.status);
-    else if (i > 0 && (solution.q - previous).cwiseAbs().maxCoeff() > scene.grasp.max_joint_step)
-      reason = FailureReason::discontinuity;
-    if (reason) {
+    Eigen::VectorXd q;
+    if (const std::optional<FailureReason> reason = continue_to(arm, previous, goals[i - 1], goal, scene, ik, q)) {
       plan.failure = ArmFailure{arm.name, role, link, goal.kind, i, goal.position, goal.yaw_deg, *reason};
       return plan;
     }
-    plan.motion += (solution.q - previous).cwiseAbs().sum();
-    plan.waypoints.push_back(Waypoint{goal.kind, goal.closed, gripper_pose(arm.chain, solution.q), solution.q});
-    previous = solution.q;
+    plan.motion += (q - previous).cwiseAbs().sum();
+    plan.waypoints.push_back(Waypoint{goal.kind, goal.closed, gripper_pose(arm.chain, q), q});
+    previous = q;
     plan.progress = i + 1;
   }
   plan.ok = true;
   return plan;
+}
+
+/// Configurations reaching the first goal, nearest to `from` first: the seeded solution, the one from the arm's
+/// start, and a few from spread-out seeds. An arm can reach a grasp in several ways (elbow up or down, wrist
+/// flipped), and only some of them can then follow the whole arc without reconfiguring.
+std::vector<Eigen::VectorXd> entry_configurations(const Arm& arm, const Eigen::VectorXd& from, const WaypointGoal& goal,
+                                                  const IkOptions& ik, IkStatus& first_status) {
+  const Eigen::Isometry3d target = top_down_pose(goal.position, goal.yaw_deg);
+  std::vector<Eigen::VectorXd> seeds{from, arm.start};
+  std::mt19937_64 random(ik.random_seed ^ 0x9e3779b97f4a7c15ULL);
+  constexpr int spread_seeds = 6;
+  for (int k = 0; k < spread_seeds; ++k) {
+    Eigen::VectorXd seed(static_cast<Eigen::Index>(arm.chain.dof()));
+    for (std::size_t j = 0; j < arm.chain.dof(); ++j) {
+      const ChainJoint& joint = arm.chain.joints[j];
+      const double low = joint.limited() ? joint.lower : -std::numbers::pi;
+      const double high = joint.limited() ? joint.upper : std::numbers::pi;
+      seed[static_cast<Eigen::Index>(j)] = low + (high - low) * static_cast<double>(random() >> 11) * 0x1.0p-53;
+    }
+    seeds.push_back(seed);
+  }
+  std::vector<Eigen::VectorXd> entries;
+  IkOptions quick = ik;
+  for (std::size_t k = 0; k < seeds.size(); ++k) {
+    if (k > 0) {  // the extra seeds only look for other branches: no restarts, no failure analysis
+      quick.restarts = 0;
+      quick.classify_failure = false;
+    }
+    const IkResult result = solve_ik(arm.chain, target, seeds[k], quick);
+    if (k == 0) first_status = result.status;
+    if (!result.ok()) continue;
+    const bool known = std::any_of(entries.begin(), entries.end(), [&](const Eigen::VectorXd& q) {
+      return (q - result.q).cwiseAbs().maxCoeff() < 0.05;
+    });
+    if (!known) entries.push_back(result.q);
+  }
+  std::stable_sort(entries.begin() + (entries.empty() ? 0 : 1), entries.end(),
+                   [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+                     return (a - from).cwiseAbs().sum() < (b - from).cwiseAbs().sum();
+                   });
+  return entries;
+}
+
+/// The arm through all goals: the first entry configuration whose continuation succeeds (or, when none does, the
+/// attempt that got furthest, for the report).
+ArmPlan follow(const Arm& arm, const Eigen::VectorXd& from, const std::vector<WaypointGoal>& goals, const Scene& scene,
+               const IkOptions& ik, const std::string& role, std::size_t link) {
+  IkStatus status = IkStatus::out_of_reach;
+  const std::vector<Eigen::VectorXd> entries = entry_configurations(arm, from, goals.front(), ik, status);
+  ArmPlan best;
+  best.failure = ArmFailure{
+      arm.name, role, link, goals.front().kind, 0, goals.front().position, goals.front().yaw_deg, reason_of(status)};
+  for (const Eigen::VectorXd& entry : entries) {
+    ArmPlan plan = follow_from(arm, from, entry, goals, scene, ik, role, link);
+    if (plan.ok) return plan;
+    if (plan.progress > best.progress) best = std::move(plan);
+  }
+  return best;
 }
 
 /// A parallel gripper grasps a bar equally well at yaw and yaw + 180°: try both, keep the feasible one with
@@ -85,8 +180,8 @@ std::vector<WaypointGoal> rotation_goals(const Scene& scene, const articulated::
   std::vector<WaypointGoal> goals;
   goals.push_back({WaypointKind::pre_grasp, false, start.position + up, yaw0});
   goals.push_back({WaypointKind::grasp, true, start.position, yaw0});
-  const auto arcs = std::max<std::size_t>(1, static_cast<std::size_t>(
-                                                 std::ceil(rotation.angle_deg / scene.grasp.arc_step_deg - 1e-9)));
+  const auto arcs = std::max<std::size_t>(
+      1, static_cast<std::size_t>(std::ceil(rotation.angle_deg / scene.grasp.arc_step_deg - 1e-9)));
   Eigen::Vector3d last = start.position;
   double last_yaw = yaw0;
   for (std::size_t k = 1; k <= arcs; ++k) {
@@ -172,8 +267,9 @@ TargetsResult plan_targets(const std::vector<Arm>& arms, const Scene& scene,
         const LinkGrasp grasp = link_grasp(scene, object, before, held_link);
         const ArmPlan plan = best_of_both_yaws(
             arms[holder], current[holder],
-            [&](double flip) { return std::vector<WaypointGoal>{{WaypointKind::grasp, true, grasp.position,
-                                                                 grasp.heading_deg + flip}}; },
+            [&](double flip) {
+              return std::vector<WaypointGoal>{{WaypointKind::grasp, true, grasp.position, grasp.heading_deg + flip}};
+            },
             scene, options.ik, "holding", held_link);
         hold_ok = plan.ok;
         if (plan.ok) {
@@ -194,8 +290,9 @@ TargetsResult plan_targets(const std::vector<Arm>& arms, const Scene& scene,
       if (!hold_ok || !turn.ok) continue;
       motion += turn.motion;
       if (!best || motion < best->joint_motion)
-        best = StepTargets{s + 1, step.action, rotation, hold,
-                           RotateTarget{arms[rotator].name, rotation.joint, turn.waypoints}, motion};
+        best = StepTargets{
+            s + 1, step.action, rotation, hold, RotateTarget{arms[rotator].name, rotation.joint, turn.waypoints},
+            motion};
     }
 
     if (best) {
