@@ -201,7 +201,7 @@ int run(const RunArguments& args) {
     int delta;
     void on_plan(const pipeline::PlanRecord& p) override {
       std::cout << (p.replan == 0 ? "plan" : "replan " + std::to_string(p.replan)) << ": " << p.steps.size()
-                << " steps (optimal " << p.optimal_length << "), engine " << p.engine << ", "
+                << " steps (" << p.optimal_length << " without the geometric limits), engine " << p.engine << ", "
                 << p.statistics.total_seconds << " s\n";
     }
     void on_step(const pipeline::LogEntry& e) override {
@@ -288,7 +288,11 @@ int run(const RunArguments& args) {
   std::cout << "initial configuration: " << steps_text(result.initial_steps, delta) << "\n"
             << "goal configuration:    " << steps_text(goal_steps, delta) << "\n";
   if (!result.plans.empty())
-    std::cout << "first plan: " << result.plans[0].steps.size() << " steps, optimum " << result.plans[0].optimal_length
+    // The closed-form optimum ignores the workspace and self-collision limits the search respects, so a plan
+    // that detours around them is longer without being worse.
+    std::cout << "first plan: " << result.plans[0].steps.size() << " steps; unconstrained optimum "
+              << result.plans[0].optimal_length
+              << (config.collision_free || config.workspace.bounded() ? " (ignores workspace and collisions)" : "")
               << "\n";
   std::cout << "executed " << result.log.size() << " steps with " << result.replans << " replans\n";
   if (!result.goal_reached) {
