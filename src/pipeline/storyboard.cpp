@@ -109,7 +109,7 @@ std::string storyboard_svg(const articulated::ArticulatedObject& object, const s
   const std::size_t columns = std::min<std::size_t>(std::max<std::size_t>(panels.size(), 1), 5);
   const std::size_t rows = (panels.size() + columns - 1) / columns;
   const double width = columns * (panel_size + panel_margin) + panel_margin;
-  const double height = rows * (panel_size + panel_margin) + panel_margin + 30;
+  const double height = rows * (panel_size + panel_margin) + panel_margin + 30 + 16;  // title above, legend below
 
   std::ostringstream svg;
   svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
