@@ -38,6 +38,11 @@ option(ARTIPLAN_WITH_PERCEPTION "Build artiplan::perception (OpenCV + AprilTag)"
 option(ARTIPLAN_WITH_ROBOT "Build artiplan::robot (Eigen + urdfdom)" ${_have_robot})
 
 set(ARTIPLAN_WARNINGS -Wall -Wextra -Wpedantic)
+# g++ 12 reports -Wrestrict inside libstdc++'s own std::string concatenation at -O2 (GCC bug 105329, fixed in
+# 13): a false positive in the standard headers, not in our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  list(APPEND ARTIPLAN_WARNINGS -Wno-restrict)
+endif()
 if(ARTIPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
