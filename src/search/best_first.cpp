@@ -40,6 +40,12 @@ Outcome BestFirstSearch::solved(StateId goal) {
   return outcome;
 }
 
+Outcome BestFirstSearch::time_limit() {
+  Outcome outcome;
+  outcome.status = Status::time_limit;
+  return outcome;
+}
+
 Outcome BestFirstSearch::exhausted() const {
   Outcome outcome;
   outcome.status = Status::unsolvable;
@@ -64,7 +70,9 @@ Outcome BestFirstSearch::run_eager() {
   }
   Key key{};
   ++stats_.evaluated;
-  if (!evaluator_.evaluate(registry_.get(root), nullptr, 0, key)) {
+  const bool root_alive = evaluator_.evaluate(registry_.get(root), nullptr, 0, key);
+  if (guard_.expired()) return time_limit();  // the evaluation was interrupted: its value means nothing
+  if (!root_alive) {
     outcome.message = "the initial state is a dead end: no plan exists";
     return outcome;
   }
@@ -94,12 +102,18 @@ Outcome BestFirstSearch::run_eager() {
     if (config_.preferred_operators) {
       Key ignored{};
       evaluator_.evaluate(registry_.get(state), nullptr, g_[state], ignored);
+      if (guard_.expired()) return time_limit();
       for (std::uint32_t op : evaluator_.preferred()) preferred_ops.push_back(op);
       for (std::uint32_t op : preferred_ops) preferred_mask_[op] = true;
     }
     generator_.applicable(registry_.get(state), applicable_);
     const std::vector<std::uint32_t> ops = applicable_;  // evaluators may call back into the generator
     for (std::uint32_t op : ops) {
+      // Checked per successor too: one expansion may generate thousands of states that each cost an evaluation.
+      if (auto limit = guard_.check(memory_bytes())) {
+        outcome.status = *limit;
+        return outcome;
+      }
       const std::int64_t g = g_[state] + op_cost(op);
       if (g >= config_.cost_bound) {
         ++bound_pruned_;
@@ -116,7 +130,9 @@ Outcome BestFirstSearch::run_eager() {
       set_node(next, state, op, g);
       if (config_.goal_test_at_generation && task_.is_goal(registry_.get(next))) return solved(next);
       ++stats_.evaluated;
-      if (!evaluator_.evaluate(registry_.get(next), registry_.get(state), g, key)) continue;
+      const bool alive = evaluator_.evaluate(registry_.get(next), registry_.get(state), g, key);
+      if (guard_.expired()) return time_limit();
+      if (!alive) continue;
       if (config_.reopen) key[2] = g;  // A* keys end in g, which also marks stale entries
       push({key, sequence_++, next, 0}, preferred_mask_[op]);
     }
@@ -162,7 +178,9 @@ Outcome BestFirstSearch::run_lazy() {
     Key key{};
     ++stats_.evaluated;
     const Word* parent = entry.op == 0xFFFFFFFFU ? nullptr : registry_.get(entry.state);
-    if (!evaluator_.evaluate(registry_.get(state), parent, g_[state], key)) continue;
+    const bool alive = evaluator_.evaluate(registry_.get(state), parent, g_[state], key);
+    if (guard_.expired()) return time_limit();
+    if (!alive) continue;
     ++stats_.expanded;
     if (key[0] < best_key0_) {
       if (best_key0_ != std::numeric_limits<std::int64_t>::max()) preferred_priority_ += 1000;

@@ -59,6 +59,7 @@ class BestFirstSearch : public SearchBase {
   [[nodiscard]] std::size_t memory_bytes() const;
   Outcome solved(StateId goal);
   Outcome exhausted() const;
+  static Outcome time_limit();
 
   NodeEvaluator& evaluator_;
   BestFirstConfig config_;

@@ -11,8 +11,12 @@ namespace artiplan::search::detail {
 
 namespace {
 
+// The heuristic, interrupted when the engine's time limit passes during an evaluation (one LM-cut or hFF value
+// over tens of thousands of conditional effects can take longer than the rest of the budget).
 std::unique_ptr<Heuristic> heuristic_for(const EngineInput& in, const std::string& name) {
-  return make_heuristic(name, in.task.task, !in.task.task.has_action_costs());
+  std::unique_ptr<Heuristic> heuristic = make_heuristic(name, in.task.task, !in.task.task.has_action_costs());
+  if (heuristic) heuristic->set_interrupt(in.guard.interrupt());
+  return heuristic;
 }
 
 Outcome no_heuristic(const std::string& name) {

@@ -10,20 +10,35 @@ LimitGuard::LimitGuard(const Limits& limits, Observer* observer, Statistics& sta
       memory_limit_bytes_(limits.memory_mib * 1024ULL * 1024ULL),
       observer_(observer),
       statistics_(statistics),
+      last_check_(start_),
       last_progress_(start_) {}
 
 double LimitGuard::elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
 
+bool LimitGuard::out_of_time() {
+  if (!expired_ && std::chrono::duration<double>(Clock::now() - start_).count() >= time_limit_) expired_ = true;
+  return expired_;
+}
+
 std::optional<Status> LimitGuard::check_now(std::size_t bytes_in_use) {
-  next_check_ = calls_ + 256;
   const std::size_t bytes = bytes_in_use + retained_bytes;
   statistics_.peak_memory_bytes = std::max(statistics_.peak_memory_bytes, bytes);
   const Clock::time_point now = Clock::now();
+  // Aim at one clock read every 0.1-1 ms: calls that take long (an expansion whose successors need costly
+  // heuristic values) are checked one by one, cheap ones in batches of up to 256.
+  const auto since = now - last_check_;
+  if (since > std::chrono::milliseconds(1)) interval_ = 1;
+  else if (since < std::chrono::microseconds(100) && interval_ < 256) interval_ *= 2;
+  last_check_ = now;
+  next_check_ = calls_ + interval_;
   if (observer_ != nullptr && now - last_progress_ > std::chrono::seconds(1)) {
     last_progress_ = now;
     observer_->on_progress(statistics_);
   }
-  if (std::chrono::duration<double>(now - start_).count() >= time_limit_) return Status::time_limit;
+  if (expired_ || std::chrono::duration<double>(now - start_).count() >= time_limit_) {
+    expired_ = true;
+    return Status::time_limit;
+  }
   // Stop before the limit: pools grow by doubling between two checks, so stop when one more doubling of
   // everything would reach it.
   if (memory_limit_bytes_ != 0 && 2 * bytes >= memory_limit_bytes_) return Status::memory_limit;

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,13 +23,25 @@ using Clock = std::chrono::steady_clock;
 class LimitGuard {
  public:
   LimitGuard(const Limits& limits, Observer* observer, Statistics& statistics);
-  /// Called often (every expansion): every few hundred calls it reads the clock and the memory in use.
-  /// Returns the limit that was hit, if any.
+  /// Called often (every expansion, every generated state): reads the clock and the memory in use every so
+  /// many calls, fewer the longer the calls take (at least every ~1 ms when one call costs that much).
+  /// Returns the limit that was hit, if any; always time_limit once expired().
   std::optional<Status> check(std::size_t bytes_in_use) {
+    if (expired_) return Status::time_limit;
     if (++calls_ < next_check_) return std::nullopt;
     return check_now(bytes_in_use);
   }
   std::optional<Status> check_now(std::size_t bytes_in_use);
+  /// Reads the clock: true (and from then on expired()) once the time limit has passed. For the polls inside
+  /// long computations (heuristic evaluations, see interrupt()).
+  bool out_of_time();
+  /// Whether the time limit was found passed, by check() or out_of_time().
+  [[nodiscard]] bool expired() const { return expired_; }
+  /// A stop function for Heuristic::set_interrupt() watching this guard's time limit (the guard must outlive
+  /// the heuristic's evaluations).
+  [[nodiscard]] std::function<bool()> interrupt() {
+    return [this] { return out_of_time(); };
+  }
   [[nodiscard]] double elapsed() const;
   [[nodiscard]] double remaining() const { return time_limit_ - elapsed(); }
   [[nodiscard]] Statistics& statistics() { return statistics_; }
@@ -47,6 +60,9 @@ class LimitGuard {
   Statistics& statistics_;
   std::uint64_t calls_ = 0;
   std::uint64_t next_check_ = 0;
+  std::uint64_t interval_ = 1;  ///< calls between two clock reads, adapted to how long the calls take
+  bool expired_ = false;
+  Clock::time_point last_check_;
   Clock::time_point last_progress_;
 };
 

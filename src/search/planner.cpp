@@ -1,6 +1,7 @@
 #include "artiplan/planner.hpp"
 
 #include <chrono>
+#include <cmath>
 
 #include "artiplan/pddl/parser.hpp"
 #include "artiplan/task/grounder.hpp"
@@ -24,7 +25,23 @@ namespace {
 
 Plan solve_parsed(const pddl::Domain& domain, const pddl::Problem& problem, const search::SearchOptions& options,
                   std::chrono::steady_clock::time_point start) {
-  const task::Task task = task::ground(domain, problem);
+  task::GroundingOptions grounding;
+  if (std::isfinite(options.limits.time_seconds))  // grounding counts against the limit, and stops at it
+    grounding.stop = [start, limit = options.limits.time_seconds] {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >= limit;
+    };
+  task::Task task;
+  try {
+    task = task::ground(domain, problem, grounding);
+  } catch (const task::TimeLimitError& e) {
+    Plan plan;
+    plan.status = search::Status::time_limit;
+    plan.engine = options.engine;
+    plan.message = e.what();
+    plan.statistics.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    plan.statistics.search_seconds = 0;
+    return plan;
+  }
   search::SearchOptions remaining = options;
   const double used = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   remaining.limits.time_seconds = std::max(1e-3, options.limits.time_seconds - used);

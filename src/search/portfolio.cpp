@@ -14,6 +14,11 @@ template <typename Run>
 Outcome run_slice(const EngineInput& in, double seconds, Run run) {
   SearchOptions options = in.options;
   options.limits.time_seconds = std::min(seconds, in.guard.remaining());
+  if (!(options.limits.time_seconds > 0)) {  // nothing left: do not even build the engine's heuristic
+    Outcome none;
+    none.status = Status::time_limit;
+    return none;
+  }
   LimitGuard guard(options.limits, in.options.observer, in.guard.statistics());
   const EngineInput slice{in.task, in.generator, options, guard};
   return run(slice);
@@ -28,6 +33,8 @@ Outcome run_auto(const EngineInput& in) {
   const bool ordered_goals = goal_agenda(in.task).size() > 1;
   const double total = in.guard.remaining();
   Outcome o;
+  o.status = Status::time_limit;
+  if (!(total > 0)) return o;
   if (ordered_goals) {
     o = run_slice(in, std::max(1.0, total * 0.3), [](const EngineInput& s) { return run_agenda(s); });
     o.engine = "agenda";

@@ -124,7 +124,11 @@ SearchResult run_engine(const task::Task& task, const SearchOptions& options, co
     const detail::CompiledTask compiled(task);
     const detail::SuccessorGenerator generator(compiled);
     const EngineInput input{compiled, generator, options, guard};
-    Outcome outcome = spec.run(input);
+    // Building the compiled task and the generator of a task with millions of conditional effects takes a
+    // while: an engine is not started when that has used up the time.
+    Outcome outcome;
+    if (guard.out_of_time()) outcome.status = Status::time_limit;
+    else outcome = spec.run(input);
     if (outcome.status == Status::solved && options.anytime) outcome = detail::run_anytime(input, std::move(outcome));
     else if (outcome.status == Status::solved && options.observer != nullptr)
       options.observer->on_plan(outcome.plan, outcome.cost);

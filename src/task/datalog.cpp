@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "artiplan/task/grounder.hpp"
+
 namespace artiplan::task::detail {
 
 namespace {
@@ -190,7 +192,7 @@ void Datalog::fire(const Rule& rule, const std::uint32_t* binding) {
   }
 }
 
-void Datalog::run() {
+void Datalog::run(const std::function<bool()>& stop) {
   for (const Rule& rule : rules_) {
     if (!rule.body.empty()) continue;
     scratch_.assign(rule.num_variables + 1, 0);
@@ -199,6 +201,7 @@ void Datalog::run() {
     if (ok) fire(rule, scratch_.data());
   }
   while (next_ < table_.size()) {
+    if (stop && next_ % 1024 == 0 && stop()) throw TimeLimitError();
     const auto atom = static_cast<std::uint32_t>(next_++);
     insert_into_indexes(atom);
     const std::uint32_t predicate = table_.predicate(atom);

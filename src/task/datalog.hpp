@@ -5,6 +5,7 @@
 // bindings of effect conditions when operators are instantiated.
 
 #include <cstdint>
+#include <functional>
 #include <unordered_map>
 #include <vector>
 
@@ -60,8 +61,9 @@ class Datalog {
 
   /// Rules must be added before run(). Returns the rule's id.
   std::uint32_t add_rule(Rule rule);
-  /// Inserts `facts` and evaluates every rule to the fixpoint.
-  void run();
+  /// Inserts `facts` and evaluates every rule to the fixpoint. `stop` (may be empty) is asked every 1024 atoms;
+  /// once it returns true, run() throws task::TimeLimitError.
+  void run(const std::function<bool()>& stop = {});
   /// Adds an atom before run() (initial facts).
   void add_fact(std::uint32_t predicate, const std::uint32_t* args) { table_.insert(predicate, args); }
 

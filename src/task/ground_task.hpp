@@ -3,6 +3,7 @@
 // analysis needs to see of the lifted structure (each fact's predicate and arguments, via its atom).
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "artiplan/task/task.hpp"
@@ -51,6 +52,9 @@ struct GroundTask {
 
 struct InstantiateOptions {
   bool merge_duplicate_operators = true;
+  /// Asked every few operators; instantiate() throws task::TimeLimitError once it returns true (see
+  /// GroundingOptions::stop).
+  std::function<bool()> stop;
 };
 
 /// Relaxed reachability and instantiation. Throws pddl::PddlError for non-stratifiable axioms and for

@@ -75,19 +75,26 @@ Task ground(const pddl::Domain& domain, const pddl::Problem& problem, const Grou
   normalize_options.max_disjunction_copies = options.max_disjunction_copies;
   const detail::LiftedTask lifted = detail::normalize(domain, problem, normalize_options);
   const double normalize_seconds = seconds_since(start);
+  auto check_stop = [&options] {
+    if (options.stop && options.stop()) throw TimeLimitError();
+  };
+  check_stop();
 
   const auto ground_start = Clock::now();
   detail::AtomTable table;
   detail::InstantiateOptions instantiate_options;
   instantiate_options.merge_duplicate_operators = options.merge_duplicate_operators;
+  instantiate_options.stop = options.stop;
   const detail::GroundTask g = detail::instantiate(lifted, table, instantiate_options);
   const double ground_seconds = seconds_since(ground_start);
+  check_stop();
 
   const auto mutex_start = Clock::now();
   std::vector<detail::MutexGroup> groups;
   detail::MutexStatistics mutex_statistics;
   if (options.find_mutex_groups) groups = detail::find_mutex_groups(lifted, table, g, &mutex_statistics);
   const double mutex_seconds = seconds_since(mutex_start);
+  check_stop();
 
   Task task = build_task(lifted, table, g, groups);
   if (statistics != nullptr) {

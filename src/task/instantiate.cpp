@@ -78,15 +78,21 @@ class Instantiator {
       for (Term t : a.args) args.push_back(object_of(t));
       datalog_.add_fact(a.predicate, args.data());
     }
-    datalog_.run();
+    datalog_.run(options_.stop);
+    check_stop();
     classify_atoms();
     ground_axioms(strata);
+    check_stop();
     ground_operators();
     ground_initial_and_goal();
     return std::move(out_);
   }
 
  private:
+  void check_stop() const {
+    if (options_.stop && options_.stop()) throw TimeLimitError();
+  }
+
   // ---- rules --------------------------------------------------------------------------------------------
   void register_predicates() {
     for (const Predicate& p : lifted_.predicates) {
@@ -458,7 +464,9 @@ class Instantiator {
       const LiftedAction& action = lifted_.actions[i];
       ActionPlans& plans = action_plans_[i];
       binding.assign(action.variable_types.size() + 1, 0);
+      std::uint32_t count = 0;
       for (std::uint32_t instance : datalog_.atoms_of(action_predicate_[i])) {
+        if (++count % 64 == 0) check_stop();  // an operator may have hundreds of conditional effects
         const std::uint32_t* args = table_.args(instance);
         std::copy(args, args + action.num_bound, binding.begin());
         build_operator(i, instance, action, plans, binding.data());

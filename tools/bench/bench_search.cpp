@@ -42,7 +42,16 @@ struct Run {
 Run solve(const pddl::Domain& domain, const pddl::Problem& problem, const std::string& engine, double limit) {
   Run run;
   const auto start = Clock::now();
-  const task::Task task = task::ground(domain, problem);
+  task::GroundingOptions grounding;  // grounding counts against the limit
+  grounding.stop = [start, limit] { return std::chrono::duration<double>(Clock::now() - start).count() >= limit; };
+  task::Task task;
+  try {
+    task = task::ground(domain, problem, grounding);
+  } catch (const task::TimeLimitError&) {
+    run.status = search::Status::time_limit;
+    run.total_seconds = run.ground_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    return run;
+  }
   run.ground_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   search::SearchOptions options;
   options.engine = engine;
@@ -157,7 +166,9 @@ int ipc(const std::vector<std::string>& args) {
       // domain.pddl, or a per-problem domain (pNN-domain.pddl / domain_pNN.pddl).
       const std::string stem = problem_path.stem().string();
       fs::path domain_path = fs::path(dir) / "domain.pddl";
-      for (const fs::path& candidate : {fs::path(dir) / (stem + "-domain.pddl"), fs::path(dir) / ("domain_" + stem + ".pddl")})
+      const std::string prefix = stem.substr(0, stem.find('-'));  // psr-small: p01-s2-n1-l2-f50 -> p01-domain
+      for (const fs::path& candidate : {fs::path(dir) / (prefix + "-domain.pddl"), fs::path(dir) / (stem + "-domain.pddl"),
+                                        fs::path(dir) / ("domain_" + stem + ".pddl")})
         if (fs::exists(candidate)) domain_path = candidate;
       Run run;
       std::string error;

@@ -98,8 +98,14 @@ int run_solve(const SolveOptions& options) {
 
   task::Task task;
   task::GroundingStatistics grounding;
+  task::GroundingOptions grounding_options;
+  if (options.time_limit > 0)  // grounding counts against the limit, and stops when it uses it up
+    grounding_options.stop = [start, limit = options.time_limit] { return seconds_since(start) >= limit; };
+  bool grounding_timed_out = false;
   try {
-    task = task::ground(*domain, *problem, {}, &grounding);
+    task = task::ground(*domain, *problem, grounding_options, &grounding);
+  } catch (const task::TimeLimitError&) {
+    grounding_timed_out = true;
   } catch (const pddl::PddlError& e) {
     return bad_input(options, e.diagnostics().format());
   } catch (const std::length_error& e) {
@@ -119,7 +125,14 @@ int run_solve(const SolveOptions& options) {
   search_options.weight = options.weight;
   search_options.anytime = options.anytime;
   search_options.observer = &observer;
-  const search::SearchResult result = search::solve(task, search_options);
+  search::SearchResult result;
+  if (grounding_timed_out) {
+    result.status = search::Status::time_limit;
+    result.engine = options.engine;
+    result.message = "time limit reached during grounding";
+  } else {
+    result = search::solve(task, search_options);
+  }
   const double total = seconds_since(start);
 
   const std::string plan_text = result.status == search::Status::solved ? ipc_plan(task, result) : "";

@@ -2,6 +2,7 @@
 // Heuristics over a grounded Task. (Interface agreed between the search engines and the heuristics.)
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <span>
@@ -25,6 +26,38 @@ class Heuristic {
   [[nodiscard]] virtual bool admissible() const = 0;
   /// The fact ids in the last relaxed plan's supporting set, or nothing (for BFWS novelty partitions).
   [[nodiscard]] virtual std::span<const task::FactId> relaxed_plan_facts() const { return {}; }
+
+  // ---- additions by the search module
+  /// Lets a long evaluate() give up: `stop` is asked every few thousand steps of the computation (it should be
+  /// cheap, e.g. a clock read against a deadline); once it answers true, evaluate() returns at once with a
+  /// meaningless value and interrupted() is true until the next evaluate(). An empty function (the default)
+  /// never interrupts. The engines install one that watches their time limit.
+  void set_interrupt(std::function<bool()> stop) { interrupt_.stop = std::move(stop); }
+  /// Whether the last evaluate() was cut short by the interrupt (its value must then be ignored).
+  [[nodiscard]] bool interrupted() const { return interrupt_.fired; }
+
+  /// The interrupt as the implementations see it: poll() in their inner loops, reset() when evaluate() starts.
+  struct Interrupt {
+    std::function<bool()> stop;
+    bool fired = false;
+    std::uint32_t countdown = 0;
+    static constexpr std::uint32_t period = 1024;
+    void reset() {
+      fired = false;
+      countdown = 0;
+    }
+    /// True once `stop` has answered true; asks it on every period-th call.
+    bool poll() {
+      if (fired) return true;
+      if (!stop || countdown-- != 0) return false;
+      countdown = period - 1;
+      fired = stop();
+      return fired;
+    }
+  };
+
+ protected:
+  Interrupt interrupt_;
 };
 
 /// "ff", "add", "max", "lmcut", "goalcount", "blind". Costs: `unit_costs` treats every operator as cost 1

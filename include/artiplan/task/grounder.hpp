@@ -3,6 +3,8 @@
 // (Interface agreed between modules; the task module may add to it but not change what is here.)
 
 #include <cstddef>
+#include <functional>
+#include <stdexcept>
 
 #include "artiplan/pddl/ast.hpp"
 #include "artiplan/task/task.hpp"
@@ -18,6 +20,15 @@ struct GroundingOptions {
   /// A precondition whose disjunctive normal form has more conjunctions than this is compiled into
   /// derived predicates instead of being split into operator copies.
   std::size_t max_disjunction_copies = 16;
+  /// Asked between the grounding phases and every few operators instantiated (so it should be cheap, e.g. a
+  /// clock read against a deadline): once it returns true, ground() throws TimeLimitError. Empty: never.
+  std::function<bool()> stop;
+};
+
+/// Thrown by ground() when GroundingOptions::stop asked it to give up (a time limit that grounding used up).
+class TimeLimitError : public std::runtime_error {
+ public:
+  TimeLimitError() : std::runtime_error("time limit reached during grounding") {}
 };
 
 struct GroundingStatistics {

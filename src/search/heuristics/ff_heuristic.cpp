@@ -43,7 +43,8 @@ class FFHeuristic final : public RelaxationHeuristic {
   std::int64_t evaluate(std::span<const task::FactId> true_facts) override {
     clear_last_plan();
     load_state(true_facts);
-    if (exploration_.run(holding_, relaxed_.operator_costs(), Combine::sum) == unreached) return dead_end;
+    if (exploration_.run(holding_, relaxed_.operator_costs(), Combine::sum) == unreached)
+      return interrupt_.fired ? 0 : dead_end;
     const std::int64_t cost = extract_plan();
     collect_preferred_and_facts();
     return cost;

@@ -31,6 +31,7 @@ class LmCutHeuristic final : public RelaxationHeuristic {
     const std::span<const std::int64_t> base = relaxed_.operator_costs();
     std::copy(base.begin(), base.end(), costs_.begin());
     std::int64_t goal_cost = exploration_.run(holding_, costs_, Combine::max, /*stop_at_goal=*/false);
+    if (interrupt_.fired) return 0;
     if (goal_cost == unreached) return dead_end;
     const std::int64_t hmax = goal_cost;
     std::int64_t total = 0;
@@ -46,6 +47,7 @@ class LmCutHeuristic final : public RelaxationHeuristic {
       }
       clear_zones();
       goal_cost = exploration_.run(holding_, costs_, Combine::max, /*stop_at_goal=*/false);
+      if (interrupt_.fired) return 0;  // the cuts so far are a valid lower bound, but the caller ignores it
     }
     // With conditional effects the cuts can sum to less than hmax (an operator that must be applied twice is
     // paid once); both bounds are admissible, so take the larger.

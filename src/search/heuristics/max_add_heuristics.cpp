@@ -16,6 +16,7 @@ class CostExplorationHeuristic final : public RelaxationHeuristic {
   std::int64_t evaluate(std::span<const task::FactId> true_facts) override {
     load_state(true_facts);
     const std::int64_t cost = exploration_.run(holding_, relaxed_.operator_costs(), combine);
+    if (interrupt_.fired) return 0;
     return cost == unreached ? dead_end : cost;
   }
   [[nodiscard]] bool admissible() const override { return combine == Combine::max; }

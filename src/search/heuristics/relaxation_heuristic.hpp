@@ -13,12 +13,15 @@ namespace artiplan::search::heuristics {
 class RelaxationHeuristic : public Heuristic {
  protected:
   RelaxationHeuristic(const task::Task& task, bool unit_costs, bool share_effects)
-      : relaxed_(task, unit_costs, share_effects), exploration_(relaxed_), fact_marks_(relaxed_.num_facts()) {
+      : relaxed_(task, unit_costs, share_effects),
+        exploration_(relaxed_, &interrupt_),
+        fact_marks_(relaxed_.num_facts()) {
     holding_.reserve(relaxed_.num_props());
   }
 
-  /// Fills holding_ with the propositions true in the state.
+  /// Fills holding_ with the propositions true in the state (and starts a new evaluation for the interrupt).
   void load_state(std::span<const task::FactId> true_facts) {
+    interrupt_.reset();
     relaxed_.holding_props(true_facts, fact_marks_, holding_);
   }
 

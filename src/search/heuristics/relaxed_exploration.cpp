@@ -4,8 +4,8 @@
 
 namespace artiplan::search::heuristics {
 
-RelaxedExploration::RelaxedExploration(const RelaxedTask& task)
-    : task_(task), props_(task.num_props()), rules_(task.num_rules()) {}
+RelaxedExploration::RelaxedExploration(const RelaxedTask& task, Heuristic::Interrupt* interrupt)
+    : task_(task), interrupt_(interrupt), props_(task.num_props()), rules_(task.num_rules()) {}
 
 std::int64_t RelaxedExploration::run(std::span<const PropId> holding, std::span<const std::int64_t> operator_costs,
                                      Combine combine, bool stop_at_goal) {
@@ -31,6 +31,7 @@ std::int64_t RelaxedExploration::explore(std::span<const PropId> holding, std::s
     const auto cost = static_cast<std::int64_t>(key);
     if (cost > props_[p].cost) continue;  // a stale entry: p was reached more cheaply since
     if (p == goal && stop_at_goal) break;
+    if (interrupt_ != nullptr && interrupt_->poll()) return unreached;
     for (RuleId r : task_.consumers(p)) {
       RuleState& rule = rules_[r];
       if constexpr (combine == Combine::sum)

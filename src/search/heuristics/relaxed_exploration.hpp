@@ -9,6 +9,7 @@
 #include <span>
 #include <vector>
 
+#include "artiplan/search/heuristic.hpp"
 #include "search/heuristics/radix_heap.hpp"
 #include "search/heuristics/relaxed_task.hpp"
 
@@ -20,10 +21,12 @@ enum class Combine { max, sum };
 
 class RelaxedExploration {
  public:
-  explicit RelaxedExploration(const RelaxedTask& task);
+  /// `interrupt` (may be null) is polled once per settled proposition; see Heuristic::set_interrupt().
+  explicit RelaxedExploration(const RelaxedTask& task, Heuristic::Interrupt* interrupt = nullptr);
 
   /// Explores from `holding` (the propositions true in the state) with the given operator costs, until nothing is
-  /// left or, with `stop_at_goal`, until the goal proposition is settled. Returns the goal's cost, or `unreached`.
+  /// left or, with `stop_at_goal`, until the goal proposition is settled. Returns the goal's cost, or `unreached`
+  /// (also when the interrupt fired: the caller tells the two apart by the interrupt).
   std::int64_t run(std::span<const PropId> holding, std::span<const std::int64_t> operator_costs, Combine combine,
                    bool stop_at_goal = true);
 
@@ -61,6 +64,7 @@ class RelaxedExploration {
   };
 
   const RelaxedTask& task_;
+  Heuristic::Interrupt* interrupt_;
   std::vector<PropState> props_;
   std::vector<RuleState> rules_;
   RadixHeap queue_;
