@@ -1,8 +1,10 @@
 // plan-solve run: the whole loop of the seed paper's architecture on the bundled simulator.
 
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "artiplan/articulated/decoding.hpp"
@@ -25,7 +27,8 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 struct RunArguments {
-  std::string image, object, camera, scene, goal_angles, goal_image, model = "conditional", engine = "auto", out = "run";
+  std::string image, object, camera, scene, goal_angles, goal_image, model = "conditional", engine = "auto",
+                                                                     out = "run";
   std::string robot, workspace;
   bool allow_collisions = false;
   int granularity = 90;
@@ -82,9 +85,13 @@ json log_line(const pipeline::LogEntry& e, int delta) {
     for (int s : steps) a.push_back(s * delta);
     return a;
   };
-  return json{{"step", e.step},         {"plan", e.plan},   {"action", e.action},
-              {"expected", degrees(e.expected_steps)}, {"perceived", degrees(e.perceived_steps)},
-              {"agrees", e.agrees},     {"replanned", e.replanned}};
+  return json{{"step", e.step},
+              {"plan", e.plan},
+              {"action", e.action},
+              {"expected", degrees(e.expected_steps)},
+              {"perceived", degrees(e.perceived_steps)},
+              {"agrees", e.agrees},
+              {"replanned", e.replanned}};
 }
 
 // Output goes to DIR/.partial first and is moved into DIR only when the run succeeded, so that a failed run
@@ -124,16 +131,36 @@ class OutputDirectory {
 
 int exit_code_for(search::Status status) {
   switch (status) {
-    case search::Status::unsolvable: return exit_unsolvable;
-    case search::Status::time_limit: return exit_time_limit;
-    case search::Status::memory_limit: return exit_memory_limit;
-    case search::Status::unsupported: return exit_unsupported;
-    case search::Status::solved: break;
+    case search::Status::unsolvable:
+      return exit_unsolvable;
+    case search::Status::time_limit:
+      return exit_time_limit;
+    case search::Status::memory_limit:
+      return exit_memory_limit;
+    case search::Status::unsupported:
+      return exit_unsupported;
+    case search::Status::solved:
+      break;
   }
   return exit_internal;
 }
 
 int run(const RunArguments& args) {
+  // From here on every failure leaves FAILED.txt with the reason in DIR, and the outputs of an earlier run are gone:
+  // nothing in DIR can be mistaken for this run's success.
+  std::optional<OutputDirectory> out;
+  try {
+    out.emplace(args.out);
+  } catch (const std::exception& e) {
+    std::cerr << "plan-solve run: error: cannot use output directory " << args.out << ": " << e.what() << "\n";
+    return exit_bad_input;
+  }
+  auto fail = [&](int code, const std::string& reason) {
+    out->fail(reason);
+    std::cerr << "plan-solve run: " << reason << "\n";
+    return code;
+  };
+
   // ---- inputs (exit 2 on anything unreadable or inconsistent)
   pipeline::LoopConfig config;
   cv::Mat first_image;
@@ -160,9 +187,10 @@ int run(const RunArguments& args) {
                                     args.workspace);
       config.workspace = {w[0], w[1], w[2], w[3]};
     }
+    for (const std::string& image : {args.image, args.goal_image})
+      if (!image.empty() && !std::ifstream(image)) throw std::invalid_argument("cannot read image " + image);
   } catch (const std::exception& e) {
-    std::cerr << "plan-solve run: error: " << e.what() << "\n";
-    return exit_bad_input;
+    return fail(exit_bad_input, std::string("error: ") + e.what());
   }
   pipeline::SimulatorOptions simulator;
   simulator.actuation_sigma_deg = args.actuation_sigma;
@@ -171,11 +199,12 @@ int run(const RunArguments& args) {
     for (const std::string& d : args.disturbances) simulator.disturbances.push_back(parse_disturbance(d));
     first_image = perception::load_image(args.image);
     // The simulated world starts where the first image shows the object.
-    const perception::Perception start = perception::perceive(first_image, config.object, config.camera, config.perception);
+    const perception::Perception start =
+        perception::perceive(first_image, config.object, config.camera, config.perception);
     world = start.absolute_deg();
     if (!args.goal_image.empty()) {
-      const perception::Perception goal =
-          perception::perceive(perception::load_image(args.goal_image), config.object, config.camera, config.perception);
+      const perception::Perception goal = perception::perceive(perception::load_image(args.goal_image), config.object,
+                                                               config.camera, config.perception);
       goal_steps = goal.configuration_steps;
     } else if (!args.goal_angles.empty()) {
       goal_steps = perception::goal_steps_from_angles(parse_angles(args.goal_angles), config.object.object.num_links(),
@@ -184,16 +213,13 @@ int run(const RunArguments& args) {
       throw std::invalid_argument("give the goal with --goal-angles or --goal-image");
     }
   } catch (const perception::PerceptionError& e) {
-    std::cerr << "plan-solve run: perception error: " << e.what() << "\n";
-    return exit_perception;
+    return fail(exit_perception, std::string("perception error: ") + e.what());
   } catch (const std::exception& e) {
-    std::cerr << "plan-solve run: error: " << e.what() << "\n";
-    return exit_bad_input;
+    return fail(exit_bad_input, std::string("error: ") + e.what());
   }
   config.goal_steps = goal_steps;
   simulator.first_image = first_image;
 
-  OutputDirectory out(args.out);
   pipeline::SimulatedExecutor executor(config.object, config.camera, world, simulator);
   std::ostringstream log;
   struct Progress : pipeline::LoopObserver {
@@ -218,21 +244,26 @@ int run(const RunArguments& args) {
   try {
     result = pipeline::run_loop(config, executor, &progress);
   } catch (const perception::PerceptionError& e) {
-    out.fail(std::string("perception error: ") + e.what());
-    std::cerr << "plan-solve run: perception error: " << e.what() << "\n";
-    return exit_perception;
+    return fail(exit_perception, std::string("perception error: ") + e.what());
   } catch (const pipeline::LoopError& e) {
-    out.fail(e.what());
-    std::cerr << "plan-solve run: error: " << e.what() << "\n";
+    int code = exit_internal;
     switch (e.kind()) {
-      case pipeline::LoopError::Kind::bad_input: return exit_bad_input;
-      case pipeline::LoopError::Kind::no_plan: return exit_code_for(e.search_status());
-      case pipeline::LoopError::Kind::unreachable: return exit_unreachable;
-      case pipeline::LoopError::Kind::invalid_plan: return exit_internal;
+      case pipeline::LoopError::Kind::bad_input:
+        code = exit_bad_input;
+        break;
+      case pipeline::LoopError::Kind::no_plan:
+        code = exit_code_for(e.search_status());
+        break;
+      case pipeline::LoopError::Kind::unreachable:
+        code = exit_unreachable;
+        break;
+      case pipeline::LoopError::Kind::invalid_plan:
+        code = exit_internal;
+        break;
     }
-    return exit_internal;
+    return fail(code, std::string("error: ") + e.what());
   } catch (const pddl::PddlError& e) {
-    out.fail(e.what());
+    out->fail(e.what());
     std::cerr << "plan-solve run: error in a generated problem:\n" << e.diagnostics().format();
     return exit_internal;
   }
@@ -240,10 +271,10 @@ int run(const RunArguments& args) {
   // ---- outputs
   for (const pipeline::PlanRecord& p : result.plans) {
     const std::string suffix = p.replan == 0 ? "" : "-" + std::to_string(p.replan);
-    out.write("plan" + suffix + ".txt", p.plan_ipc);
-    out.write("targets" + suffix + ".json", robot::write_targets(p.targets, "baxter"));
+    out->write("plan" + suffix + ".txt", p.plan_ipc);
+    out->write("targets" + suffix + ".json", robot::write_targets(p.targets, "baxter"));
   }
-  out.write("log.jsonl", log.str());
+  out->write("log.jsonl", log.str());
   // The storyboard: the steps actually executed, from the first perception, replans marked.
   std::vector<pipeline::StoryboardPanel> panels;
   std::vector<double> current = articulated::to_absolute(articulated::to_relative(world));
@@ -270,10 +301,9 @@ int run(const RunArguments& args) {
   }
   std::vector<double> goal_degrees;
   for (int k : goal_steps) goal_degrees.push_back(k * delta);
-  out.write("storyboard.svg",
-            pipeline::storyboard_svg(config.object.object, panels, goal_degrees,
-                                     config.object.name + ": " + std::to_string(result.log.size()) + " steps, " +
-                                         std::to_string(result.replans) + " replans"));
+  out->write("storyboard.svg", pipeline::storyboard_svg(config.object.object, panels, goal_degrees,
+                                                        config.object.name + ": " + std::to_string(result.log.size()) +
+                                                            " steps, " + std::to_string(result.replans) + " replans"));
   json summary{{"goal_reached", result.goal_reached},
                {"reason", result.reason},
                {"replans", result.replans},
@@ -283,7 +313,7 @@ int run(const RunArguments& args) {
                {"final", steps_text(result.final_steps, delta)},
                {"first_plan_length", result.plans.empty() ? 0 : result.plans[0].steps.size()},
                {"first_plan_optimal_length", result.plans.empty() ? 0 : result.plans[0].optimal_length}};
-  out.write("summary.json", summary.dump(2) + "\n");
+  out->write("summary.json", summary.dump(2) + "\n");
 
   std::cout << "initial configuration: " << steps_text(result.initial_steps, delta) << "\n"
             << "goal configuration:    " << steps_text(goal_steps, delta) << "\n";
@@ -296,12 +326,12 @@ int run(const RunArguments& args) {
               << "\n";
   std::cout << "executed " << result.log.size() << " steps with " << result.replans << " replans\n";
   if (!result.goal_reached) {
-    out.fail("aborted: " + result.reason);
+    out->fail("aborted: " + result.reason);
     std::cerr << "plan-solve run: aborted: " << result.reason << "\n";
     return exit_aborted;
   }
-  out.commit();
-  std::cout << "storyboard: " << out.path("storyboard.svg").string() << "\n"
+  out->commit();
+  std::cout << "storyboard: " << out->path("storyboard.svg").string() << "\n"
             << "success: the goal configuration is seen after " << result.log.size() << " steps\n";
   return exit_ok;
 }
@@ -317,7 +347,8 @@ Command run_command() {
         app.add_option("--object", args->object, "object description (JSON)")->required();
         app.add_option("--camera", args->camera, "camera description (JSON)")->required();
         app.add_option("--scene", args->scene, "robot scene (JSON; default: Baxter at the simulated table)");
-        app.add_option("--goal-angles", args->goal_angles, "goal: absolute link orientations, degrees, comma-separated");
+        app.add_option("--goal-angles", args->goal_angles,
+                       "goal: absolute link orientations, degrees, comma-separated");
         app.add_option("--goal-image", args->goal_image, "goal: an image of the goal configuration");
         app.add_option("--model", args->model, "basic or conditional")->capture_default_str();
         app.add_option("--granularity", args->granularity, "degrees per step (divides 360)")->capture_default_str();
