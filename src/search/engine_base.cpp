@@ -27,8 +27,10 @@ std::optional<Status> LimitGuard::check_now(std::size_t bytes_in_use) {
   // Aim at one clock read every 0.1-1 ms: calls that take long (an expansion whose successors need costly
   // heuristic values) are checked one by one, cheap ones in batches of up to 256.
   const auto since = now - last_check_;
-  if (since > std::chrono::milliseconds(1)) interval_ = 1;
-  else if (since < std::chrono::microseconds(100) && interval_ < 256) interval_ *= 2;
+  if (since > std::chrono::milliseconds(1))
+    interval_ = 1;
+  else if (since < std::chrono::microseconds(100) && interval_ < 256)
+    interval_ *= 2;
   last_check_ = now;
   next_check_ = calls_ + interval_;
   if (observer_ != nullptr && now - last_progress_ > std::chrono::seconds(1)) {

@@ -28,7 +28,8 @@ testing::ArticulatedProblem large_conditional_problem() {
 }
 
 const testing::LoadedTask& large_task() {
-  static const testing::LoadedTask loaded = testing::load_task_strings(conditional_domain(), large_conditional_problem().text);
+  static const testing::LoadedTask loaded =
+      testing::load_task_strings(conditional_domain(), large_conditional_problem().text);
   return loaded;
 }
 

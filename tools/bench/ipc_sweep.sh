@@ -25,7 +25,7 @@ if [ "$1" = --ground ]; then
     for problem in $(problems "$dir" | head -"$4"); do
       total=$((total + 1))
       start=$(date +%s.%N)
-      out=$(timeout 300 "$ps" ground "$(domain_for "$dir" "${problem%.pddl}")" "$dir/$problem" 2>&1)
+      out=$(timeout "${GROUND_TIMEOUT:-300}" "$ps" ground "$(domain_for "$dir" "${problem%.pddl}")" "$dir/$problem" 2>&1)
       rc=$?
       wall=$(echo "$(date +%s.%N) - $start" | bc)
       if [ $rc = 0 ]; then
