@@ -16,7 +16,7 @@ include(CMakePackageConfigHelpers)
 
 option(ARTIPLAN_BUILD_TESTS "Build the unit tests" ON)
 option(ARTIPLAN_BUILD_TOOLS "Build plan-solve and the benchmark tools" ON)
-option(ARTIPLAN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(ARTIPLAN_BUILD_BENCHMARKS "Build the benchmark, experiment and perception-accuracy tools" ON)
 option(ARTIPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ARTIPLAN_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 

@@ -15,11 +15,18 @@ namespace artiplan::search {
 
 const char* to_string(Status status) {
   switch (status) {
-    case Status::solved: return "solved";
-    case Status::unsolvable: return "unsolvable";
-    case Status::time_limit: return "time limit";
-    case Status::memory_limit: return "memory limit";
-    case Status::unsupported: return "unsupported";
+    case Status::solved:
+      return "solved";
+    case Status::unsolvable:
+      return "unsolvable";
+    case Status::not_found:
+      return "no plan found";
+    case Status::time_limit:
+      return "time limit";
+    case Status::memory_limit:
+      return "memory limit";
+    case Status::unsupported:
+      return "unsupported";
   }
   return "unknown";
 }
@@ -37,8 +44,8 @@ struct EngineSpec {
 // An immutable table of capabilities (no state: two planners in one process share nothing through it).
 const std::vector<EngineSpec>& engine_table() {
   static const std::vector<EngineSpec> table = {
-      {{"auto", "the default: a portfolio (goal agenda, BFWS, lazy greedy hFF) tuned on the bundled benchmarks",
-        true, true, true, false},
+      {{"auto", "the default: a portfolio (goal agenda, BFWS, lazy greedy hFF) tuned on the bundled benchmarks", true,
+        true, true, false},
        [](const EngineInput& in) { return detail::run_auto(in); }},
       {{"bfs", "breadth-first search: optimal in plan length (ignores action costs)", true, true, false, true},
        [](const EngineInput& in) { return detail::run_bfs(in); }},
@@ -46,8 +53,8 @@ const std::vector<EngineSpec>& engine_table() {
        [](const EngineInput& in) { return detail::run_iw(in, in.options.width); }},
       {{"siw", "serialised IW: IW(1)..IW(k) from goal to goal; incomplete", true, true, false, false},
        [](const EngineInput& in) { return detail::run_siw(in, in.options.width); }},
-      {{"bfws", "best-first width search BFWS(f5): novelty over goal count and relaxed-plan facts", true, true,
-        false, false},
+      {{"bfws", "best-first width search BFWS(f5): novelty over goal count and relaxed-plan facts", true, true, false,
+        false},
        [](const EngineInput& in) { return detail::run_bfws(in); }},
       {{"agenda", "best-first search along a goal agenda (reasonable goal orderings), novelty within stages", true,
         true, false, false},
@@ -95,8 +102,7 @@ std::string missing_support(const EngineInfo& info, const task::Task& task) {
     std::string able;
     for (const EngineSpec& e : engine_table())
       if (e.info.*flag) able += (able.empty() ? "" : ", ") + e.info.name;
-    return "engine '" + info.name + "' does not support " + what + ", which this task uses; engines that do: " +
-           able;
+    return "engine '" + info.name + "' does not support " + what + ", which this task uses; engines that do: " + able;
   }
   return {};
 }
@@ -127,12 +133,16 @@ SearchResult run_engine(const task::Task& task, const SearchOptions& options, co
     // Building the compiled task and the generator of a task with millions of conditional effects takes a
     // while: an engine is not started when that has used up the time.
     Outcome outcome;
-    if (guard.out_of_time()) outcome.status = Status::time_limit;
-    else outcome = spec.run(input);
-    if (outcome.status == Status::solved && options.anytime) outcome = detail::run_anytime(input, std::move(outcome));
+    if (guard.out_of_time())
+      outcome.status = Status::time_limit;
+    else
+      outcome = spec.run(input);
+    if (outcome.status == Status::solved && options.anytime)
+      outcome = detail::run_anytime(input, std::move(outcome));
     else if (outcome.status == Status::solved && options.observer != nullptr)
       options.observer->on_plan(outcome.plan, outcome.cost);
-    result.status = outcome.status;
+    // An incomplete engine's "no plan" is not a proof: say so in the status, not only in the message.
+    result.status = outcome.status == Status::unsolvable && !outcome.complete ? Status::not_found : outcome.status;
     result.plan = std::move(outcome.plan);
     result.cost = outcome.cost;
     result.message = std::move(outcome.message);
@@ -159,16 +169,15 @@ std::vector<EngineInfo> engines() {
 
 SearchResult solve(const task::Task& task, const SearchOptions& options) {
   const auto& table = engine_table();
-  const auto spec = std::find_if(table.begin(), table.end(), [&](const EngineSpec& e) { return e.info.name == options.engine; });
+  const auto spec =
+      std::find_if(table.begin(), table.end(), [&](const EngineSpec& e) { return e.info.name == options.engine; });
   if (spec == table.end())
     return refuse(options.engine, "unknown engine '" + options.engine + "'; engines: " + engine_list());
   if (std::string problem = check_options(options); !problem.empty()) return refuse(options.engine, problem);
-  if (std::string missing = missing_support(spec->info, task); !missing.empty())
-    return refuse(options.engine, missing);
+  if (std::string missing = missing_support(spec->info, task); !missing.empty()) return refuse(options.engine, missing);
   if (options.decompose && !options.pruner) {
-    if (auto split = detail::solve_by_parts(task, options, [&](const task::Task& part, const SearchOptions& o) {
-          return run_engine(part, o, *spec);
-        }))
+    if (auto split = detail::solve_by_parts(
+            task, options, [&](const task::Task& part, const SearchOptions& o) { return run_engine(part, o, *spec); }))
       return *split;
   }
   return run_engine(task, options, *spec);

@@ -55,7 +55,7 @@ TEST(Engines, EveryEngineSolvesTheArticulatedModels) {
       options.limits.time_seconds = 20;
       const SearchResult result = solve(c.loaded.task, options);
       const bool incomplete = engine.name == "iw" || engine.name == "siw";
-      if (incomplete && c.name.find("3joints") == std::string::npos && result.status == Status::unsolvable) {
+      if (incomplete && c.name.find("3joints") == std::string::npos && result.status == Status::not_found) {
         // IW(k) and SIW(k) prune states: beyond their width they may find nothing, and must say so honestly.
         EXPECT_NE(result.message.find("not a proof"), std::string::npos) << result.message;
         continue;

@@ -129,22 +129,6 @@ class OutputDirectory {
   std::vector<std::string> names_;
 };
 
-int exit_code_for(search::Status status) {
-  switch (status) {
-    case search::Status::unsolvable:
-      return exit_unsolvable;
-    case search::Status::time_limit:
-      return exit_time_limit;
-    case search::Status::memory_limit:
-      return exit_memory_limit;
-    case search::Status::unsupported:
-      return exit_unsupported;
-    case search::Status::solved:
-      break;
-  }
-  return exit_internal;
-}
-
 int run(const RunArguments& args) {
   // From here on every failure leaves FAILED.txt with the reason in DIR, and the outputs of an earlier run are gone:
   // nothing in DIR can be mistaken for this run's success.

@@ -37,17 +37,6 @@ struct SolveOptions {
   bool quiet = false;
 };
 
-int exit_code(search::Status status) {
-  switch (status) {
-    case search::Status::solved: return exit_ok;
-    case search::Status::unsolvable: return exit_unsolvable;
-    case search::Status::time_limit: return exit_time_limit;
-    case search::Status::memory_limit: return exit_memory_limit;
-    case search::Status::unsupported: return exit_unsupported;
-  }
-  return exit_internal;
-}
-
 int bad_input(const SolveOptions& options, const std::string& message) {
   if (options.json) std::cout << nlohmann::json{{"status", "bad input"}, {"error", message}}.dump(2) << "\n";
   std::cerr << message;
@@ -73,7 +62,8 @@ class ProgressObserver final : public search::Observer {
 std::string ipc_plan(const task::Task& task, const search::SearchResult& result) {
   std::string text;
   for (task::OperatorId o : result.plan) text += task.operator_label(o) + "\n";
-  text += "; cost = " + std::to_string(result.cost) + (task.has_action_costs() ? " (general cost)" : " (unit cost)") + "\n";
+  text +=
+      "; cost = " + std::to_string(result.cost) + (task.has_action_costs() ? " (general cost)" : " (unit cost)") + "\n";
   return text;
 }
 
@@ -179,13 +169,15 @@ int run_solve(const SolveOptions& options) {
       stats << "plan length: " << result.plan.size() << "\nplan cost: " << result.cost << "\n";
     if (!options.quiet || result.status != search::Status::solved) std::cerr << stats.str();
   }
-  return exit_code(result.status);
+  return exit_code_for(result.status);
 }
 
 }  // namespace
 
 Command solve_command() {
-  return {"solve", "Find a plan (exit 0 solved, 4 unsolvable, 5 time limit, 6 memory limit, 3 unsupported, 2 bad input)",
+  return {"solve",
+          "Find a plan (exit 0 solved, 4 unsolvable, 10 no plan found by an incomplete engine, 5 time limit, 6 memory "
+          "limit, 3 unsupported, 2 bad input)",
           [](CLI::App& app) -> Runner {
             auto options = std::make_shared<SolveOptions>();
             app.add_option("domain", options->domain, "PDDL domain file");

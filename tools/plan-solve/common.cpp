@@ -45,4 +45,22 @@ void write_file(const std::string& path, const std::string& text) {
   if (error) throw std::runtime_error("cannot write " + path + ": " + error.message());
 }
 
+int exit_code_for(search::Status status) {
+  switch (status) {
+    case search::Status::solved:
+      return exit_ok;
+    case search::Status::unsolvable:
+      return exit_unsolvable;
+    case search::Status::not_found:
+      return exit_not_found;
+    case search::Status::time_limit:
+      return exit_time_limit;
+    case search::Status::memory_limit:
+      return exit_memory_limit;
+    case search::Status::unsupported:
+      return exit_unsupported;
+  }
+  return exit_internal;
+}
+
 }  // namespace artiplan::cli

@@ -12,7 +12,9 @@
 
 namespace artiplan::search {
 
-enum class Status { solved, unsolvable, time_limit, memory_limit, unsupported };
+/// How a search ended. `unsolvable` is a proof (a complete engine exhausted the space, under the embedding
+/// program's pruner if there is one); `not_found` is an incomplete engine (IW, SIW) giving up, which proves nothing.
+enum class Status { solved, unsolvable, not_found, time_limit, memory_limit, unsupported };
 const char* to_string(Status status);
 
 /// Read access to a state during search, for embedding programs' pruning tests.
@@ -55,12 +57,12 @@ struct Limits {
 struct SearchOptions {
   std::string engine = "auto";  ///< see engine_names()
   Limits limits;
-  int width = 2;                ///< k of IW(k) / SIW(k) (bound for the width engines)
-  std::string heuristic;        ///< "ff", "add", "max", "lmcut", ...; empty: the engine's default
-  double weight = 1.0;          ///< weighted A*
-  bool anytime = false;         ///< keep improving plan cost until the time limit
-  Observer* observer = nullptr; ///< not owned; may be null
-  StatePruner pruner;           ///< may be empty
+  int width = 2;                 ///< k of IW(k) / SIW(k) (bound for the width engines)
+  std::string heuristic;         ///< "ff", "add", "max", "lmcut", ...; empty: the engine's default
+  double weight = 1.0;           ///< weighted A*
+  bool anytime = false;          ///< keep improving plan cost until the time limit
+  Observer* observer = nullptr;  ///< not owned; may be null
+  StatePruner pruner;            ///< may be empty
   // ---- additions by the search module
   bool preferred_operators = true;  ///< gbfs / lazy-gbfs: a second open list for the heuristic's helpful actions
   /// Split a task whose variables fall into independent parts (no operator, goal or axiom links them) and
