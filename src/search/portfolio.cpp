@@ -1,6 +1,7 @@
 // auto (a sequential portfolio) and the anytime mode.
 
 #include <algorithm>
+#include <cmath>
 
 #include "search/engines.hpp"
 #include "search/goal_agenda.hpp"
@@ -24,7 +25,9 @@ Outcome run_slice(const EngineInput& in, double seconds, Run run) {
   return run(slice);
 }
 
-bool stop(const Outcome& o) { return o.status == Status::solved || o.status == Status::memory_limit; }
+bool stop(const Outcome& o) {
+  return o.status == Status::solved || o.status == Status::memory_limit;
+}
 
 }  // namespace
 
@@ -35,12 +38,20 @@ Outcome run_auto(const EngineInput& in) {
   Outcome o;
   o.status = Status::time_limit;
   if (!(total > 0)) return o;
+  // A share of what is left for the next stage. Without a time limit the stages still need an end, or the first
+  // would run forever on a task it cannot solve: they share a nominal budget, and only the last runs unbounded.
+  constexpr double nominal_budget_seconds = 60;  // the limit the IPC sweep of docs/benchmarks.md ran with
+  const auto slice = [&](double share) {
+    const double left =
+        std::isfinite(total) ? in.guard.remaining() : std::max(0.0, nominal_budget_seconds - in.guard.elapsed());
+    return std::max(1.0, left * share);
+  };
   if (ordered_goals) {
-    o = run_slice(in, std::max(1.0, total * 0.3), [](const EngineInput& s) { return run_agenda(s); });
+    o = run_slice(in, slice(0.3), [](const EngineInput& s) { return run_agenda(s); });
     o.engine = "agenda";
     if (stop(o) || (o.status == Status::unsolvable && o.complete)) return o;
   }
-  o = run_slice(in, std::max(1.0, in.guard.remaining() * 0.5), [](const EngineInput& s) { return run_bfws(s); });
+  o = run_slice(in, slice(0.5), [](const EngineInput& s) { return run_bfws(s); });
   o.engine = "bfws";
   if (stop(o) || (o.status == Status::unsolvable && o.complete)) return o;
   o = run_slice(in, in.guard.remaining(), [](const EngineInput& s) { return run_gbfs(s, true); });
