@@ -6,14 +6,18 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <vector>
 
 namespace artiplan::robot {
 
 const char* to_string(IkStatus status) {
   switch (status) {
-    case IkStatus::solved: return "solved";
-    case IkStatus::out_of_reach: return "out of reach";
-    case IkStatus::joint_limits: return "joint limits";
+    case IkStatus::solved:
+      return "solved";
+    case IkStatus::out_of_reach:
+      return "out of reach";
+    case IkStatus::joint_limits:
+      return "joint limits";
   }
   return "?";
 }
@@ -43,6 +47,19 @@ class Random {
  private:
   std::mt19937_64 engine_;
 };
+
+/// A configuration drawn uniformly over the joint ranges (within the limits when `limited`; ±π otherwise).
+Eigen::VectorXd random_configuration(const KinematicChain& chain, Random& random, bool limited) {
+  Eigen::VectorXd q(static_cast<Eigen::Index>(chain.dof()));
+  for (std::size_t i = 0; i < chain.dof(); ++i) {
+    const ChainJoint& joint = chain.joints[i];
+    const bool bounded = limited && joint.limited();
+    const double low = bounded ? joint.lower : -std::numbers::pi;
+    const double high = bounded ? joint.upper : std::numbers::pi;
+    q[static_cast<Eigen::Index>(i)] = random.uniform(low, high);
+  }
+  return q;
+}
 
 /// The 6-vector error of `current` against `target`: position, then weighted rotation vector (base frame).
 Vector6 pose_error(const Eigen::Isometry3d& target, const Eigen::Isometry3d& current, double weight) {
@@ -97,18 +114,6 @@ class Solver {
     return current;
   }
 
-  Eigen::VectorXd random_configuration(Random& random) const {
-    Eigen::VectorXd q(static_cast<Eigen::Index>(chain_.dof()));
-    for (std::size_t i = 0; i < chain_.dof(); ++i) {
-      const ChainJoint& joint = chain_.joints[i];
-      const bool bounded = limited_ && joint.limited();
-      const double low = bounded ? joint.lower : -std::numbers::pi;
-      const double high = bounded ? joint.upper : std::numbers::pi;
-      q[static_cast<Eigen::Index>(i)] = random.uniform(low, high);
-    }
-    return q;
-  }
-
  private:
   Vector6 evaluate(Attempt& attempt, Jacobian& jacobian) const {
     const Eigen::Isometry3d pose = forward_kinematics(chain_, attempt.q, jacobian);
@@ -136,7 +141,7 @@ std::pair<Attempt, int> search(const KinematicChain& chain, const Eigen::Isometr
   Attempt best = solver.descend(seed);
   int attempts = 1;
   for (int restart = 0; restart < options.restarts && !best.converged; ++restart) {
-    Attempt attempt = solver.descend(solver.random_configuration(random));
+    Attempt attempt = solver.descend(random_configuration(chain, random, limited));
     ++attempts;
     if (attempt.converged || attempt.cost < best.cost) best = std::move(attempt);
   }
@@ -172,6 +177,13 @@ IkResult solve_ik(const KinematicChain& chain, const Eigen::Isometry3d& target, 
   if (options.classify_failure && search(chain, target, start, options, false).first.converged)
     result.status = IkStatus::joint_limits;
   return result;
+}
+
+std::vector<Eigen::VectorXd> spread_configurations(const KinematicChain& chain, std::size_t count, std::uint64_t seed) {
+  Random random(seed);
+  std::vector<Eigen::VectorXd> configurations;
+  for (std::size_t k = 0; k < count; ++k) configurations.push_back(random_configuration(chain, random, true));
+  return configurations;
 }
 
 }  // namespace artiplan::robot

@@ -4,9 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <optional>
-#include <random>
 #include <sstream>
 #include <stdexcept>
 
@@ -96,25 +94,16 @@ ArmPlan follow_from(const Arm& arm, const Eigen::VectorXd& from, const Eigen::Ve
   return plan;
 }
 
-/// Configurations reaching the first goal, nearest to `from` first: the seeded solution, the one from the arm's
-/// start, and a few from spread-out seeds. An arm can reach a grasp in several ways (elbow up or down, wrist
-/// flipped), and only some of them can then follow the whole arc without reconfiguring.
+/// Configurations reaching the first goal: the solution seeded from `from` first, then, nearest to `from` first,
+/// those seeded from the arm's start and from a few spread-out configurations. An arm can reach a grasp in several ways
+/// (elbow up or down, wrist flipped), and only some of them can then follow the whole arc without reconfiguring.
 std::vector<Eigen::VectorXd> entry_configurations(const Arm& arm, const Eigen::VectorXd& from, const WaypointGoal& goal,
                                                   const IkOptions& ik, IkStatus& first_status) {
   const Eigen::Isometry3d target = top_down_pose(goal.position, goal.yaw_deg);
   std::vector<Eigen::VectorXd> seeds{from, arm.start};
-  std::mt19937_64 random(ik.random_seed ^ 0x9e3779b97f4a7c15ULL);
-  constexpr int spread_seeds = 6;
-  for (int k = 0; k < spread_seeds; ++k) {
-    Eigen::VectorXd seed(static_cast<Eigen::Index>(arm.chain.dof()));
-    for (std::size_t j = 0; j < arm.chain.dof(); ++j) {
-      const ChainJoint& joint = arm.chain.joints[j];
-      const double low = joint.limited() ? joint.lower : -std::numbers::pi;
-      const double high = joint.limited() ? joint.upper : std::numbers::pi;
-      seed[static_cast<Eigen::Index>(j)] = low + (high - low) * static_cast<double>(random() >> 11) * 0x1.0p-53;
-    }
-    seeds.push_back(seed);
-  }
+  constexpr std::size_t spread_seeds = 6;
+  for (Eigen::VectorXd& seed : spread_configurations(arm.chain, spread_seeds, ik.random_seed ^ 0x9e3779b97f4a7c15ULL))
+    seeds.push_back(std::move(seed));
   std::vector<Eigen::VectorXd> entries;
   IkOptions quick = ik;
   for (std::size_t k = 0; k < seeds.size(); ++k) {

@@ -58,7 +58,9 @@ Outcome BestFirstSearch::exhausted() const {
   return outcome;
 }
 
-Outcome BestFirstSearch::run() { return config_.lazy ? run_lazy() : run_eager(); }
+Outcome BestFirstSearch::run() {
+  return config_.lazy ? run_lazy() : run_eager();
+}
 
 Outcome BestFirstSearch::run_eager() {
   Outcome outcome;
@@ -80,7 +82,7 @@ Outcome BestFirstSearch::run_eager() {
   push({key, sequence_++, root, 0}, false);
   std::vector<std::uint32_t> preferred_ops;
   while (true) {
-    if (auto limit = guard_.check(memory_bytes())) {
+    if (auto limit = guard_.check([this] { return memory_bytes(); })) {
       outcome.status = *limit;
       return outcome;
     }
@@ -88,7 +90,7 @@ Outcome BestFirstSearch::run_eager() {
     if (!pop(entry)) return exhausted();
     const StateId state = entry.state;
     closed_.resize(registry_.size(), 0);
-    if (closed_[state] != 0) continue;  // a stale entry (reached again, or already expanded)
+    if (closed_[state] != 0) continue;                          // a stale entry (reached again, or already expanded)
     if (config_.reopen && entry.key[2] != g_[state]) continue;  // superseded by a cheaper path
     closed_[state] = 1;
     if (task_.is_goal(registry_.get(state))) return solved(state);
@@ -110,7 +112,7 @@ Outcome BestFirstSearch::run_eager() {
     const std::vector<std::uint32_t> ops = applicable_;  // evaluators may call back into the generator
     for (std::uint32_t op : ops) {
       // Checked per successor too: one expansion may generate thousands of states that each cost an evaluation.
-      if (auto limit = guard_.check(memory_bytes())) {
+      if (auto limit = guard_.check([this] { return memory_bytes(); })) {
         outcome.status = *limit;
         return outcome;
       }
@@ -152,7 +154,7 @@ Outcome BestFirstSearch::run_lazy() {
   push({Key{}, sequence_++, root, 0xFFFFFFFFU}, false);
   std::vector<std::uint32_t> preferred_ops;
   while (true) {
-    if (auto limit = guard_.check(memory_bytes())) {
+    if (auto limit = guard_.check([this] { return memory_bytes(); })) {
       outcome.status = *limit;
       return outcome;
     }

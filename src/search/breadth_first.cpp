@@ -36,8 +36,8 @@ Outcome BreadthFirstSearch::run(const Word* start) {
   std::size_t head = 0;
   const std::size_t vars = task_.domain_size.size();
   while (head < queue.size()) {
-    if (auto limit = guard_.check(base_memory_bytes() + queue.capacity() * 4 +
-                                  (novelty ? novelty->memory_bytes() : 0))) {
+    if (auto limit = guard_.check(
+            [&] { return base_memory_bytes() + queue.capacity() * 4 + (novelty ? novelty->memory_bytes() : 0); })) {
       outcome.status = *limit;
       return outcome;
     }
@@ -70,9 +70,9 @@ Outcome BreadthFirstSearch::run(const Word* start) {
   }
   outcome.status = Status::unsolvable;
   outcome.complete = novelty_pruned == 0;
-  outcome.message = outcome.complete ? "the search space is exhausted: no plan exists"
-                                     : "IW(" + std::to_string(width_) +
-                                           ") found no plan (it prunes states, so this is not a proof)";
+  outcome.message = outcome.complete
+                        ? "the search space is exhausted: no plan exists"
+                        : "IW(" + std::to_string(width_) + ") found no plan (it prunes states, so this is not a proof)";
   return outcome;
 }
 

@@ -26,10 +26,13 @@ class LimitGuard {
   /// Called often (every expansion, every generated state): reads the clock and the memory in use every so
   /// many calls, fewer the longer the calls take (at least every ~1 ms when one call costs that much).
   /// Returns the limit that was hit, if any; always time_limit once expired().
-  std::optional<Status> check(std::size_t bytes_in_use) {
+  /// `bytes_in_use` is a callable returning the engine's memory, asked only when the limits are actually read, so
+  /// that the calls in between cost an increment and a compare.
+  template <typename MemoryInUse>
+  std::optional<Status> check(const MemoryInUse& bytes_in_use) {
     if (expired_) return Status::time_limit;
     if (++calls_ < next_check_) return std::nullopt;
-    return check_now(bytes_in_use);
+    return check_now(bytes_in_use());
   }
   std::optional<Status> check_now(std::size_t bytes_in_use);
   /// Reads the clock: true (and from then on expired()) once the time limit has passed. For the polls inside

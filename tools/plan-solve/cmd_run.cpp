@@ -1,7 +1,6 @@
 // plan-solve run: the whole loop of the seed paper's architecture on the bundled simulator.
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -38,8 +37,8 @@ struct RunArguments {
   double actuation_sigma = 0;
 };
 
-std::vector<double> parse_angles(const std::string& text) {
-  std::vector<double> angles;  // also used for other comma-separated numbers
+std::vector<double> parse_numbers(const std::string& text) {
+  std::vector<double> numbers;
   std::stringstream in(text);
   std::string item;
   while (std::getline(in, item, ',')) {
@@ -50,10 +49,10 @@ std::vector<double> parse_angles(const std::string& text) {
     } catch (const std::exception&) {
       used = 0;
     }
-    if (used == 0 || used != item.size()) throw std::invalid_argument("not an angle: '" + item + "'");
-    angles.push_back(value);
+    if (used == 0 || used != item.size()) throw std::invalid_argument("not a number: '" + item + "'");
+    numbers.push_back(value);
   }
-  return angles;
+  return numbers;
 }
 
 pipeline::Disturbance parse_disturbance(const std::string& text) {
@@ -144,6 +143,12 @@ int run(const RunArguments& args) {
     std::cerr << "plan-solve run: " << reason << "\n";
     return code;
   };
+  // An image file that cannot be read is bad input, as for `perceive`; anything seen in an image is perception.
+  auto fail_perception = [&](const perception::PerceptionError& e) {
+    const bool unreadable = e.kind() == perception::IssueKind::image_unreadable;
+    return fail(unreadable ? exit_bad_input : exit_perception,
+                std::string(unreadable ? "error: " : "perception error: ") + e.what());
+  };
 
   // ---- inputs (exit 2 on anything unreadable or inconsistent)
   pipeline::LoopConfig config;
@@ -165,14 +170,12 @@ int run(const RunArguments& args) {
     config.max_replans = args.max_replans;
     config.collision_free = !args.allow_collisions;
     if (!args.workspace.empty()) {
-      const std::vector<double> w = parse_angles(args.workspace);
+      const std::vector<double> w = parse_numbers(args.workspace);
       if (w.size() != 4 || w[0] >= w[1] || w[2] >= w[3])
         throw std::invalid_argument("--workspace wants MIN_X,MAX_X,MIN_Y,MAX_Y (metres, table frame), not " +
                                     args.workspace);
       config.workspace = {w[0], w[1], w[2], w[3]};
     }
-    for (const std::string& image : {args.image, args.goal_image})
-      if (!image.empty() && !std::ifstream(image)) throw std::invalid_argument("cannot read image " + image);
   } catch (const std::exception& e) {
     return fail(exit_bad_input, std::string("error: ") + e.what());
   }
@@ -191,13 +194,13 @@ int run(const RunArguments& args) {
                                                                config.camera, config.perception);
       goal_steps = goal.configuration_steps;
     } else if (!args.goal_angles.empty()) {
-      goal_steps = perception::goal_steps_from_angles(parse_angles(args.goal_angles), config.object.object.num_links(),
+      goal_steps = perception::goal_steps_from_angles(parse_numbers(args.goal_angles), config.object.object.num_links(),
                                                       args.granularity);
     } else {
       throw std::invalid_argument("give the goal with --goal-angles or --goal-image");
     }
   } catch (const perception::PerceptionError& e) {
-    return fail(exit_perception, std::string("perception error: ") + e.what());
+    return fail_perception(e);
   } catch (const std::exception& e) {
     return fail(exit_bad_input, std::string("error: ") + e.what());
   }
@@ -228,7 +231,7 @@ int run(const RunArguments& args) {
   try {
     result = pipeline::run_loop(config, executor, &progress);
   } catch (const perception::PerceptionError& e) {
-    return fail(exit_perception, std::string("perception error: ") + e.what());
+    return fail_perception(e);
   } catch (const pipeline::LoopError& e) {
     int code = exit_internal;
     switch (e.kind()) {
