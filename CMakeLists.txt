@@ -51,7 +51,7 @@ endif()
 include(cmake/ArtiplanModule.cmake)
 
 # ---- the planner core: standard library only ---------------------------------------------------
-artiplan_module(core DIRS pddl task search plan)
+artiplan_module(core DIRS pddl task search plan planner)
 
 # ---- articulated objects: core only ------------------------------------------------------------
 artiplan_module(articulated DIRS articulated DEPENDS artiplan::core)

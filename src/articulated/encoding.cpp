@@ -5,6 +5,8 @@
 #include <string>
 #include <string_view>
 
+#include "artiplan/articulated/codec.hpp"
+
 namespace artiplan::articulated {
 
 const char* to_string(Model model) {
@@ -41,11 +43,6 @@ int steps_per_turn(int granularity_deg) {
 
 namespace {
 
-int wrap_steps(long long steps, int per_turn) {
-  long long r = steps % per_turn;
-  return static_cast<int>(r < 0 ? r + per_turn : r);
-}
-
 void check_spec(const ProblemSpec& spec) {
   steps_per_turn(spec.granularity_deg);
   if (spec.joints == 0) throw std::invalid_argument("an articulated object needs at least one joint");
@@ -57,19 +54,6 @@ void check_spec(const ProblemSpec& spec) {
                                 " orientations for " + std::to_string(spec.joints) + " joints");
   if (spec.name.empty() || spec.name.find_first_of(" \t\r\n();") != std::string::npos)
     throw std::invalid_argument("problem name '" + spec.name + "' is not a PDDL name");
-}
-
-// The value each model stores in (angle-joint ?a j_i), in steps: the relative angle of j_i (basic) or the
-// absolute orientation of l_i (conditional).
-std::vector<int> joint_values(Model model, const std::vector<int>& absolute_steps, int per_turn) {
-  std::vector<int> values(absolute_steps.size());
-  long long upstream = 0;
-  for (std::size_t i = 0; i < absolute_steps.size(); ++i) {
-    const long long own = absolute_steps[i];
-    values[i] = wrap_steps(model == Model::basic ? own - upstream : own, per_turn);
-    upstream = own;
-  }
-  return values;
 }
 
 // Appends items separated by spaces, breaking lines so that files of 1000 joints stay readable.
@@ -104,28 +88,17 @@ class LineWriter {
   std::size_t column_ = 0;
 };
 
-std::string link(std::size_t i) {
-  return concat({"l", std::to_string(i)});
-}
-std::string joint(std::size_t i) {
-  return concat({"j", std::to_string(i)});
-}
-
 }  // namespace
 
 std::string encode_problem(Model model, const ProblemSpec& spec) {
   check_spec(spec);
-  const int per_turn = steps_per_turn(spec.granularity_deg);
+  const Codec codec(model, spec.joints, spec.granularity_deg);
+  const pddl::Problem problem = codec.problem(spec.name, spec.initial_steps, spec.goal_steps);
   const std::size_t n = spec.joints;
-  const std::vector<int> initial = joint_values(model, spec.initial_steps, per_turn);
-  const std::vector<int> goal = joint_values(model, spec.goal_steps, per_turn);
-  std::vector<std::string> angles(per_turn);
-  for (int k = 0; k < per_turn; ++k) angles[k] = angle_object_name(k * spec.granularity_deg);
-  std::vector<std::string> joint_names(n + 1);
-  for (std::size_t i = 1; i <= n; ++i) joint_names[i] = joint(i);
 
+  // The text of the codec's AST (one source of truth), laid out compactly so that files of 1000 joints stay
+  // readable: the conditional model's affected facts dominate, about 26 bytes each, n(n-1) of them.
   std::string out;
-  // The conditional model's affected facts dominate: about 26 bytes each, n(n-1) of them.
   out.reserve(4096 + 64 * n + (model == Model::conditional ? 28 * n * n : 0));
   std::size_t start = 0;
   while (start < spec.header_comment.size()) {
@@ -136,49 +109,40 @@ std::string encode_problem(Model model, const ProblemSpec& spec) {
     out += '\n';
     start = end + 1;
   }
-  out += concat({"(define (problem ", spec.name, ")\n"});
-  out += model == Model::basic ? "  (:domain articulated-basic)\n" : "  (:domain articulated-conditional)\n";
-  out += "  (:objects\n";
+  out += concat({"(define (problem ", problem.name, ")\n  (:domain ", problem.domain_name, ")\n  (:objects\n"});
   {
     LineWriter objects(out, "    ");
-    for (std::size_t i = 0; i <= n; ++i) objects.item({link(i)});
-    objects.item({"- link"});
-    objects.end_line();
-    for (std::size_t i = 1; i <= n; ++i) objects.item({joint(i)});
-    objects.item({"- joint"});
-    objects.end_line();
-    for (const std::string& a : angles) objects.item({a});
-    objects.item({"- angle)"});
-    objects.end_line();
-  }
-  out += "  (:init\n";
-  LineWriter init(out, "    ");
-  for (std::size_t i = 1; i <= n; ++i) {
-    const std::string j = joint(i);
-    init.item({"(connected ", j, " ", link(i - 1), ")"});
-    init.item({"(connected ", j, " ", link(i), ")"});
-  }
-  init.end_line();
-  for (int k = 0; k < per_turn; ++k) init.item({"(angle-before ", angles[k], " ", angles[(k + 1) % per_turn], ")"});
-  init.end_line();
-  if (model == Model::conditional) {
-    // Turning j_i turns l_i..l_n: every downstream joint's absolute angle moves with it, whichever of j_i's two
-    // links the action names as ?link1, so both groundings are the same physical rotation.
-    for (std::size_t i = 1; i <= n; ++i) {
-      const std::string pivot = joint(i);
-      for (std::size_t side = i - 1; side <= i; ++side) {
-        const std::string named = link(side);  // ?link1 of the grounding
-        for (std::size_t k = i + 1; k <= n; ++k) init.item({"(affected ", joint_names[k], " ", named, " ", pivot, ")"});
+    for (std::size_t i = 0; i < problem.objects.size(); ++i) {
+      const pddl::TypedName& object = problem.objects[i];
+      objects.item({object.name});
+      if (i + 1 == problem.objects.size() || problem.objects[i + 1].types != object.types) {
+        objects.item({"- ", object.types.front(), i + 1 == problem.objects.size() ? ")" : ""});
+        objects.end_line();
       }
-      init.end_line();
     }
   }
-  for (std::size_t i = 1; i <= n; ++i) init.item({"(angle-joint ", angles[initial[i - 1]], " ", joint_names[i], ")"});
-  init.end_line();
+  auto write_atom = [](LineWriter& line, const pddl::Atom& atom) {
+    if (atom.arguments.size() == 2)
+      line.item({"(", atom.predicate, " ", atom.arguments[0].name, " ", atom.arguments[1].name, ")"});
+    else
+      line.item({"(", atom.predicate, " ", atom.arguments[0].name, " ", atom.arguments[1].name, " ",
+                 atom.arguments[2].name, ")"});
+  };
+  out += "  (:init\n";
+  {
+    LineWriter init(out, "    ");
+    for (std::size_t i = 0; i < problem.init.size(); ++i) {
+      write_atom(init, problem.init[i]);
+      if (i + 1 < problem.init.size() && problem.init[i + 1].predicate != problem.init[i].predicate) init.end_line();
+    }
+    init.end_line();
+  }
   out += "  )\n  (:goal (and\n";
-  LineWriter goals(out, "    ");
-  for (std::size_t i = 1; i <= n; ++i) goals.item({"(angle-joint ", angles[goal[i - 1]], " ", joint_names[i], ")"});
-  goals.end_line();
+  {
+    LineWriter goals(out, "    ");
+    for (const pddl::Condition& goal : problem.goal.children) write_atom(goals, goal.atom);
+    goals.end_line();
+  }
   out += "  ))\n)\n";
   return out;
 }

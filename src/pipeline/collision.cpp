@@ -48,33 +48,10 @@ bool self_colliding(const articulated::ArticulatedObject& object, const std::vec
   return false;
 }
 
-search::StatePruner configuration_pruner(const task::Task& task, articulated::Model model, std::size_t links,
+search::StatePruner configuration_pruner(const articulated::Codec::Binding& binding,
                                          std::function<bool(const std::vector<double>& absolute_deg)> accept) {
-  struct AngleFact {
-    task::FactId fact;
-    std::size_t joint;  // 0-based
-    double degrees;
-  };
-  auto facts = std::make_shared<std::vector<AngleFact>>();
-  for (task::FactId f = 0; f < task.num_facts(); ++f) {
-    // "(angle-joint d90 j2)"
-    const std::string& name = task.fact(f).name;
-    if (name.rfind("(angle-joint d", 0) != 0) continue;
-    const std::size_t space = name.find(' ', 14);
-    if (space == std::string::npos || name.size() < space + 3 || name[space + 1] != 'j') continue;
-    try {
-      const double degrees = std::stod(name.substr(14, space - 14));
-      const std::size_t joint = std::stoul(name.substr(space + 2));
-      if (joint >= 1 && joint <= links) facts->push_back({f, joint - 1, degrees});
-    } catch (const std::exception&) {
-      continue;  // not an angle of this encoding: ignore it
-    }
-  }
-  return [facts, model, links, accept = std::move(accept)](const search::StateView& state) {
-    std::vector<double> angles(links, 0.0);
-    for (const AngleFact& a : *facts)
-      if (state.holds(a.fact)) angles[a.joint] = a.degrees;
-    return accept(model == articulated::Model::basic ? articulated::to_absolute(angles) : angles);
+  return [&binding, accept = std::move(accept)](const search::StateView& state) {
+    return accept(binding.absolute_deg(state));
   };
 }
 

@@ -2,14 +2,14 @@
 
 #include <cmath>
 #include <filesystem>
+#include <optional>
 
-#include "artiplan/articulated/encoding.hpp"
+#include "artiplan/articulated/codec.hpp"
 #include "artiplan/pddl/parser.hpp"
-#include "artiplan/perception/problem.hpp"
+#include "artiplan/pddl/writer.hpp"
 #include "artiplan/pipeline/collision.hpp"
 #include "artiplan/plan/plan_file.hpp"
-#include "artiplan/plan/validator.hpp"
-#include "artiplan/task/grounder.hpp"
+#include "artiplan/planner.hpp"
 
 namespace artiplan::pipeline {
 
@@ -26,72 +26,64 @@ std::vector<int> to_steps(const std::vector<double>& absolute_deg, int granulari
 
 namespace {
 
-// Everything needed to plan from a configuration, made once per run.
-class Planner {
+// Plans from perceived configurations: one planner object per run, grounded once; every replan starts the same
+// task from the facts of the new configuration.
+class LoopPlanner {
  public:
-  Planner(const LoopConfig& config) : config_(config) {
-    const articulated::Model model = config.perception.model;
-    domain_path_ = (std::filesystem::path(config.domains_directory) / articulated::domain_path(model)).string();
-    try {
-      domain_ = pddl::load_domain(domain_path_);
-    } catch (const pddl::PddlError& e) {
-      throw LoopError(LoopError::Kind::bad_input, "the domain " + domain_path_ + " has errors:\n" +
-                                                      e.diagnostics().format());
-    }
+  explicit LoopPlanner(const LoopConfig& config)
+      : config_(config),
+        codec_(config.perception.model, config.object.object.num_links(), config.perception.granularity_deg) {
+    domain_path_ =
+        (std::filesystem::path(config.domains_directory) / articulated::domain_path(codec_.model())).string();
+    pddl::Diagnostics diagnostics;
+    std::optional<pddl::Domain> domain = pddl::parse_domain_file(domain_path_, diagnostics);
+    if (!domain)
+      throw LoopError(LoopError::Kind::bad_input,
+                      "the domain " + domain_path_ + " has errors:\n" + diagnostics.format());
+    domain_ = std::move(*domain);
   }
 
-  PlanRecord plan(const perception::Perception& perceived, std::size_t replan) const {
+  PlanRecord plan(const perception::Perception& perceived, std::size_t replan) {
     PlanRecord record;
     record.replan = replan;
     record.from_steps = perceived.configuration_steps;
-    record.problem_pddl = perception::perceived_problem(perceived, config_.goal_steps,
-                                                        replan == 0 ? "perceived" : "replan-" + std::to_string(replan));
-    const pddl::Problem problem = pddl::load_problem_string(record.problem_pddl, domain_, "<perceived problem>");
-    const task::Task task = task::ground(domain_, problem);
     search::SearchOptions options = config_.search;
-    if (config_.collision_free || config_.workspace.bounded()) {
-      // The object lies on the table: configurations where it would lie on itself are not states of the world,
-      // and those that leave the workspace could be neither seen nor reached.
-      const articulated::ArticulatedObject object = config_.object.object;
-      const double clearance = config_.collision_free ? config_.link_clearance_m : -1;
-      const LoopConfig::Workspace workspace = config_.workspace;
-      options.pruner = configuration_pruner(
-          task, config_.perception.model, object.num_links(),
-          [object, clearance, workspace](const std::vector<double>& absolute) {
-            if (clearance >= 0 && self_colliding(object, absolute, clearance)) return false;
-            if (!workspace.bounded()) return true;
-            for (const articulated::Point2& p : articulated::chain_points(object, absolute))
-              if (!workspace.contains(p.x, p.y)) return false;
-            return true;
-          });
+    Outcome outcome;
+    if (!planner_) {
+      planner_.emplace(
+          Planner::from_ast(domain_, codec_.problem("perceived", perceived.configuration_steps, config_.goal_steps)));
+      const Outcome grounded = planner_->ground();
+      if (!grounded.ok()) {
+        planner_.reset();
+        throw LoopError(LoopError::Kind::no_plan, "cannot ground the perceived problem: " + grounded.message,
+                        search::Status::unsupported);
+      }
+      binding_ = codec_.bind(planner_->task());
+      options.pruner = pruner();
+      outcome = planner_->solve(options);
+    } else {
+      options.pruner = pruner();
+      planner_->set_budget({});
+      outcome = planner_->solve_from(binding_.initial_facts(perceived.configuration_steps), options);
     }
-    const search::SearchResult result = search::solve(task, options);
-    record.engine = result.engine;
-    record.statistics = result.statistics;
-    if (result.status != search::Status::solved)
+    record.problem_pddl = pddl::write_problem(planner_->problem());
+    record.engine = outcome.engine;
+    record.statistics = outcome.statistics;
+    if (!outcome.solved())
       throw LoopError(LoopError::Kind::no_plan,
-                      std::string("no plan from the perceived configuration: ") + search::to_string(result.status) +
-                          (result.message.empty() ? "" : " (" + result.message + ")"),
-                      result.status);
-
-    plan::Plan steps;
-    std::vector<articulated::ActionCall> calls;
-    for (task::OperatorId id : result.plan) {
-      const task::OperatorView op = task.op(id);
-      plan::PlanStep step;
-      step.action = std::string(op.name);
-      step.arguments.assign(op.arguments.begin(), op.arguments.end());
-      calls.push_back({step.action, step.arguments});
-      steps.push_back(std::move(step));
-    }
-    record.plan_ipc = plan::write_plan(steps);
+                      std::string("no plan from the perceived configuration: ") + to_string(outcome.code) +
+                          (outcome.message.empty() ? "" : " (" + outcome.message + ")"),
+                      outcome.status.value_or(search::Status::unsupported));
+    record.plan_ipc = plan::write_plan(outcome.plan);
 
     // The independent witness: a plan the lifted validator rejects is never executed.
-    const plan::ValidationResult validation = plan::validate(domain_, problem, steps);
+    const plan::ValidationResult validation = planner_->validate(outcome.plan);
     if (!validation.valid)
       throw LoopError(LoopError::Kind::invalid_plan, "the planner's plan failed validation: " + validation.summary());
 
-    const articulated::DecodedProblem decoded = articulated::decode_problem(domain_, problem);
+    const articulated::DecodedProblem decoded = codec_.decoded(perceived.configuration_steps, config_.goal_steps);
+    std::vector<articulated::ActionCall> calls;
+    for (const plan::PlanStep& step : outcome.plan) calls.push_back({step.action, step.arguments});
     record.steps = articulated::decode_plan(decoded, calls);
     record.optimal_length =
         articulated::optimal_plan_length(decoded.initial_absolute, decoded.goal_absolute, decoded.granularity_deg);
@@ -106,9 +98,28 @@ class Planner {
   }
 
  private:
+  // The object lies on the table: configurations where it would lie on itself are not states of the world, and
+  // those that leave the workspace could be neither seen nor reached.
+  search::StatePruner pruner() const {
+    if (!config_.collision_free && !config_.workspace.bounded()) return {};
+    const articulated::ArticulatedObject object = config_.object.object;
+    const double clearance = config_.collision_free ? config_.link_clearance_m : -1;
+    const LoopConfig::Workspace workspace = config_.workspace;
+    return configuration_pruner(binding_, [object, clearance, workspace](const std::vector<double>& absolute) {
+      if (clearance >= 0 && self_colliding(object, absolute, clearance)) return false;
+      if (!workspace.bounded()) return true;
+      for (const articulated::Point2& p : articulated::chain_points(object, absolute))
+        if (!workspace.contains(p.x, p.y)) return false;
+      return true;
+    });
+  }
+
   const LoopConfig& config_;
+  articulated::Codec codec_;
   std::string domain_path_;
   pddl::Domain domain_;
+  std::optional<Planner> planner_;
+  articulated::Codec::Binding binding_;
 };
 
 }  // namespace
@@ -121,16 +132,18 @@ LoopResult run_loop(const LoopConfig& config, Executor& executor, LoopObserver* 
     throw LoopError(LoopError::Kind::bad_input, "the goal gives " + std::to_string(config.goal_steps.size()) +
                                                     " orientations for an object of " +
                                                     std::to_string(config.object.object.num_links()) + " links");
-  const Planner planner(config);
+  LoopPlanner planner(config);
   LoopResult result;
 
   auto look = [&](std::size_t after_step) {
-    perception::Perception seen = perception::perceive(executor.capture(), config.object, config.camera, config.perception);
+    perception::Perception seen =
+        perception::perceive(executor.capture(), config.object, config.camera, config.perception);
     if (observer != nullptr) observer->on_perceived(seen, after_step);
     return seen;
   };
 
-  perception::Perception seen = look(0);
+  perception::Perception seen = config.first_perception ? *config.first_perception : look(0);
+  if (config.first_perception && observer != nullptr) observer->on_perceived(seen, 0);
   result.initial_steps = seen.configuration_steps;
   std::size_t executed = 0;
   while (true) {
@@ -139,8 +152,8 @@ LoopResult run_loop(const LoopConfig& config, Executor& executor, LoopObserver* 
       break;
     }
     if (result.plans.size() > config.max_replans) {
-      result.reason = "the scene still disagreed with the plan after " + std::to_string(config.max_replans) +
-                      " replans; giving up";
+      result.reason =
+          "the scene still disagreed with the plan after " + std::to_string(config.max_replans) + " replans; giving up";
       break;
     }
     result.plans.push_back(planner.plan(seen, result.plans.size()));

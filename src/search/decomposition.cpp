@@ -50,7 +50,7 @@ struct Part {
 task::Task build_part(const task::Task& task, const Part& part, std::vector<task::FactId>& fact_map) {
   task::TaskBuilder builder;
   for (task::VariableId v : part.variables)
-    for (task::FactId f : task.variable(v).facts) fact_map[f] = builder.add_fact(task.fact(f).name, task.fact(f).derived);
+    for (task::FactId f : task.variable(v).facts) fact_map[f] = builder.add_fact(task.fact(f).name, task.atom(f).predicate, task.atom(f).arguments, task.fact(f).derived);
   for (task::VariableId v : part.variables) {
     const task::Variable& var = task.variable(v);
     std::vector<task::FactId> facts;

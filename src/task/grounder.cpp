@@ -28,10 +28,16 @@ std::string atom_name(const detail::LiftedTask& lifted, const detail::AtomTable&
 Task build_task(const detail::LiftedTask& lifted, const detail::AtomTable& table, const detail::GroundTask& g,
                 const std::vector<detail::MutexGroup>& groups) {
   TaskBuilder b;
-  for (std::size_t f = 0; f < g.fact_atom.size(); ++f) b.add_fact(atom_name(lifted, table, g.fact_atom[f]), g.fact_derived[f]);
+  std::vector<std::string> arguments;
+  for (std::size_t f = 0; f < g.fact_atom.size(); ++f) {
+    const std::uint32_t atom = g.fact_atom[f];
+    arguments.clear();
+    for (std::uint32_t object : table.arg_span(atom)) arguments.push_back(lifted.objects[object]);
+    b.add_fact(atom_name(lifted, table, atom), lifted.predicates[table.predicate(atom)].name, arguments,
+               g.fact_derived[f]);
+  }
   for (const detail::MutexGroup& group : groups) b.add_variable(group.name, group.facts, group.has_none_value);
 
-  std::vector<std::string> arguments;
   for (const detail::GroundTask::Operator& op : g.operators) {
     const detail::LiftedAction& action = lifted.actions[op.action];
     arguments.clear();

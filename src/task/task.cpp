@@ -40,6 +40,31 @@ AxiomView Task::axiom(AxiomId id) const {
   return AxiomView{slice(literals_, r.body_begin, r.body_end), r.head, r.layer};
 }
 
+AtomView Task::atom(FactId id) const {
+  const AtomRecord& r = atoms_[id];
+  if (r.predicate == std::numeric_limits<std::uint32_t>::max()) return {};
+  return AtomView{names_[r.predicate], slice(arguments_, r.args_begin, r.args_end)};
+}
+
+void Task::replace_initial(std::vector<FactId> true_facts) {
+  std::vector<bool> seen_variable(variables_.size(), false);
+  for (FactId f : true_facts) {
+    if (f >= facts_.size())
+      throw std::invalid_argument("initial state: fact id " + std::to_string(f) + " out of range");
+    const FactInfo& info = facts_[f];
+    if (info.derived) throw std::invalid_argument("initial state: " + info.name + " is derived");
+    if (seen_variable[info.variable])
+      throw std::invalid_argument("initial state: " + info.name + " and another fact of variable " +
+                                  variables_[info.variable].name + " both hold");
+    seen_variable[info.variable] = true;
+  }
+  for (VariableId v = 0; v < variables_.size(); ++v)
+    if (!seen_variable[v] && !variables_[v].has_none_value && !variables_[v].derived)
+      throw std::invalid_argument("initial state: no fact of variable " + variables_[v].name + " holds");
+  std::sort(true_facts.begin(), true_facts.end());
+  initial_ = std::move(true_facts);
+}
+
 std::string Task::operator_label(OperatorId id) const {
   const OperatorView o = op(id);
   std::string label = "(";
@@ -54,7 +79,28 @@ std::string Task::operator_label(OperatorId id) const {
 
 // ---------------------------------------------------------------------------------------------------------------
 
+std::uint32_t TaskBuilder::intern_name(std::string_view name) {
+  auto found = std::find(name_index_.begin(), name_index_.end(), name);
+  if (found != name_index_.end()) return narrow(static_cast<std::size_t>(found - name_index_.begin()));
+  task_.names_.emplace_back(name);
+  name_index_.clear();  // names_ may have reallocated: rebuild the views
+  for (const std::string& n : task_.names_) name_index_.push_back(n);
+  return narrow(task_.names_.size() - 1);
+}
+
+FactId TaskBuilder::add_fact(std::string name, std::string_view predicate, std::span<const std::string> arguments,
+                             bool derived) {
+  const FactId id = add_fact(std::move(name), derived);
+  Task::AtomRecord& r = task_.atoms_.back();
+  r.predicate = intern_name(predicate);
+  r.args_begin = narrow(task_.arguments_.size());
+  task_.arguments_.insert(task_.arguments_.end(), arguments.begin(), arguments.end());
+  r.args_end = narrow(task_.arguments_.size());
+  return id;
+}
+
 FactId TaskBuilder::add_fact(std::string name, bool derived) {
+  task_.atoms_.push_back(Task::AtomRecord{std::numeric_limits<std::uint32_t>::max(), 0, 0});
   FactInfo info;
   info.name = std::move(name);
   info.derived = derived;
@@ -86,16 +132,7 @@ VariableId TaskBuilder::add_variable(std::string name, std::vector<FactId> facts
 }
 
 OperatorId TaskBuilder::begin_operator(std::string_view name, std::vector<std::string> arguments, std::int64_t cost) {
-  auto found = std::find(name_index_.begin(), name_index_.end(), name);
-  std::uint32_t name_id = 0;
-  if (found == name_index_.end()) {
-    task_.names_.emplace_back(name);
-    name_index_.clear();  // names_ may have reallocated: rebuild the views
-    for (const std::string& n : task_.names_) name_index_.push_back(n);
-    name_id = narrow(task_.names_.size() - 1);
-  } else {
-    name_id = narrow(static_cast<std::size_t>(found - name_index_.begin()));
-  }
+  const std::uint32_t name_id = intern_name(name);
   Task::OperatorRecord r{};
   r.name = name_id;
   r.args_begin = narrow(task_.arguments_.size());
@@ -172,13 +209,17 @@ void TaskBuilder::add_axiom(FactId head, std::span<const Literal> body, std::uin
   task_.num_axiom_layers_ = std::max(task_.num_axiom_layers_, layer + 1);
 }
 
-void TaskBuilder::set_initial(std::vector<FactId> true_facts) { task_.initial_ = std::move(true_facts); }
+void TaskBuilder::set_initial(std::vector<FactId> true_facts) {
+  task_.initial_ = std::move(true_facts);
+}
 void TaskBuilder::set_goal(std::vector<Literal> goal) {
   for (const Literal& l : goal)
     if (!l.positive) task_.has_negative_conditions_ = true;
   task_.goal_ = std::move(goal);
 }
-void TaskBuilder::set_action_costs(bool uses_costs) { task_.has_action_costs_ = uses_costs; }
+void TaskBuilder::set_action_costs(bool uses_costs) {
+  task_.has_action_costs_ = uses_costs;
+}
 void TaskBuilder::set_names(std::string domain, std::string problem) {
   task_.domain_name_ = std::move(domain);
   task_.problem_name_ = std::move(problem);
@@ -195,7 +236,8 @@ Task TaskBuilder::finish() {
   for (const Literal& l : task_.goal_) check(l.fact, "the goal");
   for (const Task::AxiomRecord& a : task_.axioms_) {
     check(a.head, "an axiom head");
-    if (!task_.facts_[a.head].derived) throw std::logic_error("axiom head " + task_.facts_[a.head].name + " is not derived");
+    if (!task_.facts_[a.head].derived)
+      throw std::logic_error("axiom head " + task_.facts_[a.head].name + " is not derived");
   }
   for (FactId f = 0; f < n; ++f) {
     if (task_.facts_[f].variable == std::numeric_limits<VariableId>::max())

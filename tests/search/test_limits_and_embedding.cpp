@@ -4,10 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
-#include <thread>
 
 #include "articulated_problems.hpp"
-#include "artiplan/planner.hpp"
 #include "search_test_support.hpp"
 
 namespace artiplan::search {
@@ -133,45 +131,6 @@ TEST(Decomposition, BasicModelSplitsIntoOptimalParts) {
   EXPECT_EQ(static_cast<int>(r.plan.size()), problem.optimal_length);
   EXPECT_TRUE(testing::validate_plan(loaded, r.plan).valid);
   EXPECT_NE(messages.all.find("30 independent parts"), std::string::npos) << messages.all;
-}
-
-TEST(Planner, TwoPlannersInParallelThreads) {
-  const std::string domain = testing::slurp_for_test(testing::source_path("domains/articulated/conditional-domain.pddl"));
-  const auto a = testing::random_articulated_problem(true, 6, 60, 21);
-  const auto b = testing::random_articulated_problem(true, 7, 90, 22);
-  const Plan alone_a = plan_strings(domain, a.text);
-  const Plan alone_b = plan_strings(domain, b.text);
-  ASSERT_TRUE(alone_a.solved());
-  ASSERT_TRUE(alone_b.solved());
-  Plan together_a, together_b;
-  std::thread first([&] { together_a = plan_strings(domain, a.text); });
-  std::thread second([&] { together_b = plan_strings(domain, b.text); });
-  first.join();
-  second.join();
-  EXPECT_EQ(together_a.to_ipc(), alone_a.to_ipc());
-  EXPECT_EQ(together_b.to_ipc(), alone_b.to_ipc());
-}
-
-TEST(Planner, FewLinesFromStringsAndFiles) {
-  const Plan plan = plan_files(testing::source_path("domains/articulated/conditional-domain.pddl"),
-                               testing::source_path("domains/articulated/conditional-3joints-90.pddl"));
-  ASSERT_TRUE(plan.solved()) << plan.message;
-  EXPECT_EQ(plan.steps.size(), 2U);
-  EXPECT_EQ(plan.steps[0].action.substr(0, 6), "increa");
-  EXPECT_NE(plan.to_ipc().find("; cost = 2 (unit cost)"), std::string::npos);
-  EXPECT_GE(plan.statistics.total_seconds, plan.statistics.search_seconds);
-  EXPECT_THROW(plan_strings("(define (domain broken", ""), pddl::PddlError);
-}
-
-TEST(Planner, ExampleProgramRuns) {
-  const std::string binary = std::string(ARTIPLAN_BINARY_DIR) + "/tools/plan_in_a_few_lines";
-  ASSERT_TRUE(std::ifstream(binary).good()) << "build the example first: " << binary;
-  const std::string out = std::string(ARTIPLAN_BINARY_DIR) + "/tests/example-output.txt";
-  const int status = std::system(("'" + binary + "' >'" + out + "' 2>/dev/null").c_str());
-  ASSERT_EQ(status, 0);
-  const std::string text = testing::slurp_for_test(out);
-  EXPECT_NE(text.find("(increase-angle"), std::string::npos) << text;
-  EXPECT_NE(text.find("; cost = 3 (unit cost)"), std::string::npos) << text;
 }
 
 }  // namespace

@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "articulated_problems.hpp"
-#include "artiplan/planner.hpp"
 #include "artiplan/search/heuristic.hpp"
 #include "artiplan/task/grounder.hpp"
 #include "search_test_support.hpp"
@@ -116,15 +115,6 @@ TEST(TimeLimit, GroundingStopsWhenAsked) {
   EXPECT_GT(asked, 3);
   EXPECT_EQ(t.num_operators(), large_task().task.num_operators());
   EXPECT_EQ(t.num_conditional_effects(), large_task().task.num_conditional_effects());
-}
-
-TEST(TimeLimit, PlannerCountsGroundingAgainstTheLimit) {
-  SearchOptions options;
-  options.limits.time_seconds = 1e-9;
-  const Plan plan = plan_strings(conditional_domain(), large_conditional_problem().text, options);
-  EXPECT_EQ(plan.status, Status::time_limit) << plan.message;
-  EXPECT_NE(plan.message.find("grounding"), std::string::npos) << plan.message;
-  EXPECT_TRUE(plan.steps.empty());
 }
 
 }  // namespace

@@ -8,7 +8,6 @@
 // Every plan is checked with the lifted validator (plan module) before it is counted.
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -22,13 +21,12 @@
 #include "artiplan/articulated/generator.hpp"
 #include "artiplan/pddl/parser.hpp"
 #include "artiplan/plan/validator.hpp"
+#include "artiplan/planner.hpp"
 #include "artiplan/search/search.hpp"
-#include "artiplan/task/grounder.hpp"
 
 namespace {
 
 using namespace artiplan;
-using Clock = std::chrono::steady_clock;
 
 struct Run {
   search::Status status = search::Status::unsupported;
@@ -39,39 +37,21 @@ struct Run {
   std::string engine;
 };
 
-Run solve(const pddl::Domain& domain, const pddl::Problem& problem, const std::string& engine, double limit) {
+// Grounding and search under the planner's budget (its clock starts when it is made).
+Run solve(Planner planner, const std::string& engine) {
   Run run;
-  const auto start = Clock::now();
-  task::GroundingOptions grounding;  // grounding counts against the limit
-  grounding.stop = [start, limit] { return std::chrono::duration<double>(Clock::now() - start).count() >= limit; };
-  task::Task task;
-  try {
-    task = task::ground(domain, problem, grounding);
-  } catch (const task::TimeLimitError&) {
-    run.status = search::Status::time_limit;
-    run.total_seconds = run.ground_seconds = std::chrono::duration<double>(Clock::now() - start).count();
-    return run;
-  }
-  run.ground_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   search::SearchOptions options;
   options.engine = engine;
-  options.limits.time_seconds = std::max(0.01, limit - run.ground_seconds);
-  options.limits.memory_mib = 3072;
-  const search::SearchResult result = search::solve(task, options);
-  run.total_seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  run.search_seconds = result.statistics.search_seconds;
-  run.status = result.status;
-  run.expanded = result.statistics.expanded;
-  run.length = result.plan.size();
-  run.engine = result.engine;
-  if (result.status == search::Status::solved) {
-    plan::Plan steps;
-    for (task::OperatorId o : result.plan) {
-      const task::OperatorView op = task.op(o);
-      steps.push_back({std::string(op.name), std::vector<std::string>(op.arguments.begin(), op.arguments.end()), {}});
-    }
-    run.valid = plan::validate(domain, problem, steps).valid;
-  }
+  const Outcome outcome = planner.solve(options);
+  run.status = outcome.status.value_or(search::Status::unsupported);
+  if (outcome.code == Code::time_limit) run.status = search::Status::time_limit;
+  run.ground_seconds = outcome.timings.ground_seconds;
+  run.search_seconds = outcome.timings.search_seconds;
+  run.total_seconds = outcome.timings.total_seconds;
+  run.expanded = outcome.statistics.expanded;
+  run.length = outcome.plan.size();
+  run.engine = outcome.engine;
+  run.valid = outcome.solved() && planner.validate(outcome.plan).valid;
   return run;
 }
 
@@ -88,17 +68,26 @@ int run_articulated(const std::vector<std::string>& args) {
   int seeds = 3;
   std::vector<int> sizes{5, 10, 15, 20}, granularities{90, 60, 30};
   for (std::size_t i = 0; i + 1 < args.size(); i += 2) {
-    if (args[i] == "--domains") domains = args[i + 1];
-    else if (args[i] == "--engine") engine = args[i + 1];
-    else if (args[i] == "--time-limit") limit = std::stod(args[i + 1]);
-    else if (args[i] == "--seeds") seeds = std::stoi(args[i + 1]);
-    else if (args[i] == "--sizes") sizes = parse_list(args[i + 1]);
-    else if (args[i] == "--granularities") granularities = parse_list(args[i + 1]);
-    else if (args[i] == "--model") model_name = args[i + 1];
-    else throw std::runtime_error("unknown option " + args[i]);
+    if (args[i] == "--domains")
+      domains = args[i + 1];
+    else if (args[i] == "--engine")
+      engine = args[i + 1];
+    else if (args[i] == "--time-limit")
+      limit = std::stod(args[i + 1]);
+    else if (args[i] == "--seeds")
+      seeds = std::stoi(args[i + 1]);
+    else if (args[i] == "--sizes")
+      sizes = parse_list(args[i + 1]);
+    else if (args[i] == "--granularities")
+      granularities = parse_list(args[i + 1]);
+    else if (args[i] == "--model")
+      model_name = args[i + 1];
+    else
+      throw std::runtime_error("unknown option " + args[i]);
   }
   const articulated::Model model = model_name == "basic" ? articulated::Model::basic : articulated::Model::conditional;
   const pddl::Domain domain = pddl::load_domain(domains + "/" + articulated::domain_path(model));
+  const Budget budget{.time_seconds = limit, .memory_mib = 3072};
   std::cout << "| model | joints | granularity | seed | engine | status | time (s) | search (s) | expanded | length | "
                "optimal | valid |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (int granularity : granularities)
@@ -117,8 +106,8 @@ int run_articulated(const std::vector<std::string>& args) {
         for (int v : spec.initial_steps) from.push_back(v * granularity);
         for (int v : spec.goal_steps) to.push_back(v * granularity);
         const std::size_t optimal = articulated::optimal_plan_length(from, to, granularity);
-        const pddl::Problem problem = pddl::load_problem_string(articulated::encode_problem(model, spec), domain);
-        const Run run = solve(domain, problem, engine, limit);
+        pddl::Problem problem = pddl::load_problem_string(articulated::encode_problem(model, spec), domain);
+        const Run run = solve(Planner::from_ast(domain, std::move(problem), budget), engine);
         std::printf("| %s | %d | %d | %d | %s | %s | %.3f | %.3f | %llu | %zu | %zu | %s |\n", model_name.c_str(),
                     joints, granularity, seed, run.engine.c_str(), search::to_string(run.status), run.total_seconds,
                     run.search_seconds, static_cast<unsigned long long>(run.expanded), run.length, optimal,
@@ -144,19 +133,25 @@ int ipc(const std::vector<std::string>& args) {
   std::size_t problems = 5;
   std::vector<std::string> dirs;
   for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--engine" && i + 1 < args.size()) engine = args[++i];
-    else if (args[i] == "--time-limit" && i + 1 < args.size()) limit = std::stod(args[++i]);
-    else if (args[i] == "--problems" && i + 1 < args.size()) problems = std::stoul(args[++i]);
-    else dirs.push_back(args[i]);
+    if (args[i] == "--engine" && i + 1 < args.size())
+      engine = args[++i];
+    else if (args[i] == "--time-limit" && i + 1 < args.size())
+      limit = std::stod(args[++i]);
+    else if (args[i] == "--problems" && i + 1 < args.size())
+      problems = std::stoul(args[++i]);
+    else
+      dirs.push_back(args[i]);
   }
   namespace fs = std::filesystem;
+  const Budget budget{.time_seconds = limit, .memory_mib = 3072};
   std::cout << "| domain | problem | engine | status | time (s) | expanded | length | valid |\n"
                "|---|---|---|---|---|---|---|---|\n";
   for (const std::string& dir : dirs) {
     std::vector<fs::path> files;
     for (const auto& entry : fs::directory_iterator(dir)) {
       const std::string name = entry.path().filename().string();
-      if (entry.path().extension() == ".pddl" && name.find("domain") == std::string::npos) files.push_back(entry.path());
+      if (entry.path().extension() == ".pddl" && name.find("domain") == std::string::npos)
+        files.push_back(entry.path());
     }
     std::sort(files.begin(), files.end());
     if (files.size() > problems) files.resize(problems);
@@ -167,15 +162,16 @@ int ipc(const std::vector<std::string>& args) {
       const std::string stem = problem_path.stem().string();
       fs::path domain_path = fs::path(dir) / "domain.pddl";
       const std::string prefix = stem.substr(0, stem.find('-'));  // psr-small: p01-s2-n1-l2-f50 -> p01-domain
-      for (const fs::path& candidate : {fs::path(dir) / (prefix + "-domain.pddl"), fs::path(dir) / (stem + "-domain.pddl"),
-                                        fs::path(dir) / ("domain_" + stem + ".pddl")})
+      for (const fs::path& candidate :
+           {fs::path(dir) / (prefix + "-domain.pddl"), fs::path(dir) / (stem + "-domain.pddl"),
+            fs::path(dir) / ("domain_" + stem + ".pddl")})
         if (fs::exists(candidate)) domain_path = candidate;
       Run run;
       std::string error;
       try {
-        const pddl::Domain domain = pddl::load_domain(domain_path.string());
-        const pddl::Problem problem = pddl::load_problem(problem_path.string(), domain);
-        run = solve(domain, problem, engine, limit);
+        Planner planner = Planner::from_files(domain_path.string(), problem_path.string(), budget);
+        if (!planner.loaded().ok()) throw std::runtime_error(planner.loaded().message);
+        run = solve(std::move(planner), engine);
       } catch (const std::exception& e) {
         error = e.what();
         error = error.substr(0, std::min<std::size_t>(error.find('\n'), 60));

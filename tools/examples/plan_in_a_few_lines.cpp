@@ -4,6 +4,7 @@
 
 #include <artiplan/planner.hpp>
 #include <iostream>
+#include <vector>
 
 namespace {
 constexpr const char* domain_text = R"(
@@ -29,20 +30,25 @@ constexpr const char* problem_text = R"(
 )";
 }  // namespace
 
-int main(int argc, char** argv) try {
-  artiplan::search::SearchOptions options;  // engine "auto"
-  options.limits.time_seconds = 10;
-  const artiplan::Plan plan = argc > 2 ? artiplan::plan_files(argv[1], argv[2], options)
-                                       : artiplan::plan_strings(domain_text, problem_text, options);
-  if (!plan.solved()) {
-    std::cerr << "no plan: " << artiplan::search::to_string(plan.status) << ": " << plan.message << "\n";
-    return 1;
+int main(int argc, char** argv) {
+  const artiplan::Budget budget{.time_seconds = 10};  // parsing, grounding and search together
+  artiplan::Planner planner = argc > 2 ? artiplan::Planner::from_files(argv[1], argv[2], budget)
+                                       : artiplan::Planner::from_strings(domain_text, problem_text, budget);
+  const artiplan::Outcome outcome = planner.solve();  // engine "auto"
+  if (!outcome.solved()) {  // bad PDDL, unsolvable, a limit, ...: the code says which (and is the exit code)
+    std::cerr << artiplan::to_string(outcome.code) << ": " << outcome.message << "\n";
+    return artiplan::exit_code(outcome.code);
   }
-  std::cout << plan.to_ipc();
-  std::cerr << plan.steps.size() << " steps by " << plan.engine << ", " << plan.statistics.expanded
-            << " states expanded, " << plan.statistics.total_seconds << " s\n";
-  return 0;
-} catch (const std::exception& e) {  // bad PDDL: pddl::PddlError carries every diagnostic
-  std::cerr << e.what() << "\n";
-  return 2;
+  std::cout << outcome.to_ipc();
+  std::cerr << outcome.plan.size() << " steps by " << outcome.engine << ", " << outcome.statistics.expanded
+            << " states expanded, " << outcome.timings.total_seconds << " s\n";
+
+  // Replanning from another state reuses the grounded task: here, the same two links from where the plan ends.
+  std::vector<artiplan::pddl::Atom> later = planner.problem().init;
+  for (artiplan::pddl::Atom& atom : later)
+    if (atom.predicate == "angle-joint") atom.arguments[0].name = "d90";
+  const artiplan::Outcome again = planner.solve_from(later);
+  std::cerr << "replanned: " << again.plan.size() << " steps" << (again.reground ? " (grounded again)" : "")
+            << ", valid: " << planner.validate(again.plan).valid << "\n";
+  return artiplan::exit_code(again.code);
 }

@@ -79,41 +79,40 @@ int run_ground(const GroundCommandOptions& options) {
   if (options.json) {
     nlohmann::json sizes = nlohmann::json::object();
     for (const auto& [size, count] : domain_sizes) sizes[std::to_string(size)] = count;
-    nlohmann::json out{
-        {"domain", t.domain_name()},
-        {"problem", t.problem_name()},
-        {"facts", t.num_facts()},
-        {"derived_facts", derived_facts},
-        {"variables", t.num_variables()},
-        {"variable_domain_sizes", sizes},
-        {"mutex_groups", statistics.mutex_groups},
-        {"state_bits", state_bits},
-        {"operators", t.num_operators()},
-        {"conditional_effects", t.num_conditional_effects()},
-        {"axioms", t.num_axioms()},
-        {"axiom_layers", t.num_axiom_layers()},
-        {"goal_literals", t.goal().size()},
-        {"action_costs", t.has_action_costs()},
-        {"relaxed_reachable_facts", statistics.relaxed_reachable_facts},
-        {"static_facts", statistics.static_facts},
-        {"pruned_operators", statistics.pruned_operators},
-        {"duplicate_operators", statistics.duplicate_operators},
-        {"compiled_disjunctions", statistics.compiled_disjunctions},
-        {"invariant_candidates", statistics.invariant_candidates},
-        {"times",
-         {{"parse", parse_seconds},
-          {"normalize", statistics.normalize_seconds},
-          {"ground", statistics.ground_seconds},
-          {"mutex", statistics.mutex_seconds},
-          {"total_grounding", statistics.total_seconds}}}};
+    nlohmann::json out{{"domain", t.domain_name()},
+                       {"problem", t.problem_name()},
+                       {"facts", t.num_facts()},
+                       {"derived_facts", derived_facts},
+                       {"variables", t.num_variables()},
+                       {"variable_domain_sizes", sizes},
+                       {"mutex_groups", statistics.mutex_groups},
+                       {"state_bits", state_bits},
+                       {"operators", t.num_operators()},
+                       {"conditional_effects", t.num_conditional_effects()},
+                       {"axioms", t.num_axioms()},
+                       {"axiom_layers", t.num_axiom_layers()},
+                       {"goal_literals", t.goal().size()},
+                       {"action_costs", t.has_action_costs()},
+                       {"relaxed_reachable_facts", statistics.relaxed_reachable_facts},
+                       {"static_facts", statistics.static_facts},
+                       {"pruned_operators", statistics.pruned_operators},
+                       {"duplicate_operators", statistics.duplicate_operators},
+                       {"compiled_disjunctions", statistics.compiled_disjunctions},
+                       {"invariant_candidates", statistics.invariant_candidates},
+                       {"times",
+                        {{"parse", parse_seconds},
+                         {"normalize", statistics.normalize_seconds},
+                         {"ground", statistics.ground_seconds},
+                         {"mutex", statistics.mutex_seconds},
+                         {"total_grounding", statistics.total_seconds}}}};
     std::cout << out.dump(2) << "\n";
     return exit_ok;
   }
   std::cout << "task " << t.domain_name() << " / " << t.problem_name() << "\n";
   std::cout << "facts: " << t.num_facts() << " (" << derived_facts << " derived; " << statistics.static_facts
             << " static facts evaluated away)\n";
-  std::cout << "variables: " << t.num_variables() << " (" << statistics.mutex_groups << " mutex groups), "
-            << state_bits << " bits per state\n";
+  std::cout << "variables: " << t.num_variables() << " (" << statistics.mutex_groups << " mutex groups), " << state_bits
+            << " bits per state\n";
   std::cout << "variable domain sizes:";
   for (auto it = domain_sizes.rbegin(); it != domain_sizes.rend(); ++it)
     std::cout << " " << it->first << "x" << it->second;

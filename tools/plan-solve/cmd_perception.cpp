@@ -1,8 +1,8 @@
 // plan-solve render / perceive: synthetic camera images of an object, and images read back as planning problems.
 
 #include <iostream>
-#include <sstream>
 #include <optional>
+#include <sstream>
 
 #include "artiplan/articulated/object_file.hpp"
 #include "artiplan/perception/camera.hpp"
@@ -67,13 +67,13 @@ int run_perceive(PerceiveArguments& a) {
   }
   std::string stage = "";
   try {
-    const perception::Perception initial = perception::perceive(perception::load_image(a.image), object, camera,
-                                                                a.options);
+    const perception::Perception initial =
+        perception::perceive(perception::load_image(a.image), object, camera, a.options);
     print_issues(initial.issues, a.image + ": ");
     if (!a.goal_image.empty()) {
       stage = a.goal_image + ": ";
-      const perception::Perception target = perception::perceive(perception::load_image(a.goal_image), object, camera,
-                                                                 a.options);
+      const perception::Perception target =
+          perception::perceive(perception::load_image(a.goal_image), object, camera, a.options);
       print_issues(target.issues, stage);
       goal = target.configuration_steps;
     }
@@ -102,59 +102,65 @@ int run_perceive(PerceiveArguments& a) {
 }
 
 Command render_command() {
-  return {"render", "Draw a synthetic camera image of an object at given link orientations (PNG)",
-          [](CLI::App& app) -> Runner {
-            auto a = std::make_shared<RenderArguments>();
-            app.add_option("--object", a->object_path, "object description (JSON)")->required()->check(CLI::ExistingFile);
-            app.add_option("--camera", a->camera_path, "camera description (JSON)")->required()->check(CLI::ExistingFile);
-            app.add_option("--angles", a->angles, "absolute link orientations in degrees, l1..ln (comma separated)")
-                ->required()
-                ->delimiter(',');
-            app.add_flag("--joint-angles", a->joint_angles, "--angles are joint angles j1..jn instead");
-            app.add_option("--noise", a->options.noise_sigma, "sensor noise sigma, grey levels")->check(CLI::NonNegativeNumber);
-            app.add_option("--blur", a->options.blur_sigma_px, "Gaussian blur sigma, pixels")->check(CLI::NonNegativeNumber);
-            app.add_option("--brightness", a->options.brightness, "gain on the image (1 = as drawn)")
-                ->check(CLI::Range(0.05, 4.0));
-            app.add_option("--tilt", a->options.tilt_deg, "re-pose the camera at this tilt from vertical (degrees)")
-                ->check(CLI::Range(0.0, 80.0));
-            app.add_option("--seed", a->options.seed, "noise seed");
-            app.add_option("--supersampling", a->options.supersampling, "samples per pixel per axis")
-                ->check(CLI::Range(1, 8));
-            app.add_option("-o,--output", a->output, "PNG file to write")->required();
-            return [a] { return run_render(*a); };
-          }};
+  return {
+      "render", "Draw a synthetic camera image of an object at given link orientations (PNG)",
+      [](CLI::App& app) -> Runner {
+        auto a = std::make_shared<RenderArguments>();
+        app.add_option("--object", a->object_path, "object description (JSON)")->required()->check(CLI::ExistingFile);
+        app.add_option("--camera", a->camera_path, "camera description (JSON)")->required()->check(CLI::ExistingFile);
+        app.add_option("--angles", a->angles, "absolute link orientations in degrees, l1..ln (comma separated)")
+            ->required()
+            ->delimiter(',');
+        app.add_flag("--joint-angles", a->joint_angles, "--angles are joint angles j1..jn instead");
+        app.add_option("--noise", a->options.noise_sigma, "sensor noise sigma, grey levels")
+            ->check(CLI::NonNegativeNumber);
+        app.add_option("--blur", a->options.blur_sigma_px, "Gaussian blur sigma, pixels")
+            ->check(CLI::NonNegativeNumber);
+        app.add_option("--brightness", a->options.brightness, "gain on the image (1 = as drawn)")
+            ->check(CLI::Range(0.05, 4.0));
+        app.add_option("--tilt", a->options.tilt_deg, "re-pose the camera at this tilt from vertical (degrees)")
+            ->check(CLI::Range(0.0, 80.0));
+        app.add_option("--seed", a->options.seed, "noise seed");
+        app.add_option("--supersampling", a->options.supersampling, "samples per pixel per axis")
+            ->check(CLI::Range(1, 8));
+        app.add_option("-o,--output", a->output, "PNG file to write")->required();
+        return [a] { return run_render(*a); };
+      }};
 }
 
 Command perceive_command() {
-  return {"perceive", "Read an object's configuration from a camera image and write the planning problem",
-          [](CLI::App& app) -> Runner {
-            auto a = std::make_shared<PerceiveArguments>();
-            app.add_option("image", a->image, "camera image (PNG, JPEG)")->required();
-            app.add_option("--object", a->object_path, "object description (JSON)")->required()->check(CLI::ExistingFile);
-            app.add_option("--camera", a->camera_path, "camera description (JSON)")->required()->check(CLI::ExistingFile);
-            app.add_option("--model", a->model, "basic (joint angles) or conditional (absolute orientations)")
-                ->check(CLI::IsMember({"basic", "conditional"}));
-            app.add_option("--granularity", a->options.granularity_deg, "rotation step in degrees (divides 360)")
-                ->required();
-            auto* goal_angles = app.add_option("--goal-angles", a->goal_angles,
-                                               "goal: absolute link orientations in degrees (comma separated)")
-                                    ->delimiter(',');
-            app.add_option("--goal-image", a->goal_image, "goal: read from a second image")->excludes(goal_angles);
-            app.add_option("--tolerance", a->options.angle_tolerance_deg,
-                           "largest distance from an allowed angle before it is ambiguous (default min(δ/4, 10))");
-            app.add_option("--max-gap", a->options.max_joint_gap_m, "largest joint gap between links, metres");
-            app.add_option("--max-base-offset", a->options.max_base_offset_m,
-                           "largest distance of j1 from the object's base, metres (default: not checked)");
-            app.add_option("--max-tilt", a->options.max_tilt_deg, "largest tag tilt out of the table plane, degrees");
-            app.add_flag("--strict-tags", a->options.unknown_tag_is_error, "an unknown tag id is an error");
-            app.add_option("--name", a->name, "problem name");
-            app.add_option("-o,--output", a->output, "problem file to write (default: standard output)");
-            return [a] { return run_perceive(*a); };
-          }};
+  return {
+      "perceive", "Read an object's configuration from a camera image and write the planning problem",
+      [](CLI::App& app) -> Runner {
+        auto a = std::make_shared<PerceiveArguments>();
+        app.add_option("image", a->image, "camera image (PNG, JPEG)")->required();
+        app.add_option("--object", a->object_path, "object description (JSON)")->required()->check(CLI::ExistingFile);
+        app.add_option("--camera", a->camera_path, "camera description (JSON)")->required()->check(CLI::ExistingFile);
+        app.add_option("--model", a->model, "basic (joint angles) or conditional (absolute orientations)")
+            ->check(CLI::IsMember({"basic", "conditional"}));
+        app.add_option("--granularity", a->options.granularity_deg, "rotation step in degrees (divides 360)")
+            ->required();
+        auto* goal_angles = app.add_option("--goal-angles", a->goal_angles,
+                                           "goal: absolute link orientations in degrees (comma separated)")
+                                ->delimiter(',');
+        app.add_option("--goal-image", a->goal_image, "goal: read from a second image")->excludes(goal_angles);
+        app.add_option("--tolerance", a->options.angle_tolerance_deg,
+                       "largest distance from an allowed angle before it is ambiguous (default min(δ/4, 10))");
+        app.add_option("--max-gap", a->options.max_joint_gap_m, "largest joint gap between links, metres");
+        app.add_option("--max-base-offset", a->options.max_base_offset_m,
+                       "largest distance of j1 from the object's base, metres (default: not checked)");
+        app.add_option("--max-tilt", a->options.max_tilt_deg, "largest tag tilt out of the table plane, degrees");
+        app.add_flag("--strict-tags", a->options.unknown_tag_is_error, "an unknown tag id is an error");
+        app.add_option("--name", a->name, "problem name");
+        app.add_option("-o,--output", a->output, "problem file to write (default: standard output)");
+        return [a] { return run_perceive(*a); };
+      }};
 }
 
 }  // namespace
 
-std::vector<Command> perception_commands() { return {render_command(), perceive_command()}; }
+std::vector<Command> perception_commands() {
+  return {render_command(), perceive_command()};
+}
 
 }  // namespace artiplan::cli

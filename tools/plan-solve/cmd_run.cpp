@@ -2,7 +2,6 @@
 
 #include <filesystem>
 #include <iostream>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 
@@ -13,8 +12,9 @@
 #include "artiplan/perception/problem.hpp"
 #include "artiplan/pipeline/executor.hpp"
 #include "artiplan/pipeline/loop.hpp"
-#include "artiplan/pipeline/storyboard.hpp"
+#include "artiplan/pipeline/report.hpp"
 #include "artiplan/robot/scene.hpp"
+#include "artiplan/robot/targets.hpp"
 #include "artiplan/robot/urdf.hpp"
 #include "commands.hpp"
 
@@ -23,7 +23,6 @@ namespace artiplan::cli {
 namespace {
 
 namespace fs = std::filesystem;
-using nlohmann::json;
 
 struct RunArguments {
   std::string image, object, camera, scene, goal_angles, goal_image, model = "conditional", engine = "auto",
@@ -70,27 +69,6 @@ pipeline::Disturbance parse_disturbance(const std::string& text) {
   } catch (const std::exception&) {
     throw std::invalid_argument("--disturb wants STEP:LINK:DEG with STEP, LINK >= 1, not '" + text + "'");
   }
-}
-
-std::string steps_text(const std::vector<int>& steps, int delta) {
-  std::string text;
-  for (std::size_t i = 0; i < steps.size(); ++i) text += (i ? "," : "") + std::to_string(steps[i] * delta);
-  return text;
-}
-
-json log_line(const pipeline::LogEntry& e, int delta) {
-  auto degrees = [delta](const std::vector<int>& steps) {
-    json a = json::array();
-    for (int s : steps) a.push_back(s * delta);
-    return a;
-  };
-  return json{{"step", e.step},
-              {"plan", e.plan},
-              {"action", e.action},
-              {"expected", degrees(e.expected_steps)},
-              {"perceived", degrees(e.perceived_steps)},
-              {"agrees", e.agrees},
-              {"replanned", e.replanned}};
 }
 
 // Output goes to DIR/.partial first and is moved into DIR only when the run succeeded, so that a failed run
@@ -189,6 +167,7 @@ int run(const RunArguments& args) {
     const perception::Perception start =
         perception::perceive(first_image, config.object, config.camera, config.perception);
     world = start.absolute_deg();
+    config.first_perception = start;
     if (!args.goal_image.empty()) {
       const perception::Perception goal = perception::perceive(perception::load_image(args.goal_image), config.object,
                                                                config.camera, config.perception);
@@ -205,26 +184,19 @@ int run(const RunArguments& args) {
     return fail(exit_bad_input, std::string("error: ") + e.what());
   }
   config.goal_steps = goal_steps;
-  simulator.first_image = first_image;
 
   pipeline::SimulatedExecutor executor(config.object, config.camera, world, simulator);
-  std::ostringstream log;
   struct Progress : pipeline::LoopObserver {
-    std::ostringstream* log;
-    int delta;
     void on_plan(const pipeline::PlanRecord& p) override {
       std::cout << (p.replan == 0 ? "plan" : "replan " + std::to_string(p.replan)) << ": " << p.steps.size()
                 << " steps (" << p.optimal_length << " without the geometric limits), engine " << p.engine << ", "
                 << p.statistics.total_seconds << " s\n";
     }
     void on_step(const pipeline::LogEntry& e) override {
-      *log << log_line(e, delta).dump() << "\n";
       std::cout << "  step " << e.step << " " << e.action << (e.agrees ? "" : "  -> the scene disagrees: replanning")
                 << "\n";
     }
   } progress;
-  progress.log = &log;
-  progress.delta = args.granularity;
 
   const int delta = args.granularity;
   pipeline::LoopResult result;
@@ -233,22 +205,7 @@ int run(const RunArguments& args) {
   } catch (const perception::PerceptionError& e) {
     return fail_perception(e);
   } catch (const pipeline::LoopError& e) {
-    int code = exit_internal;
-    switch (e.kind()) {
-      case pipeline::LoopError::Kind::bad_input:
-        code = exit_bad_input;
-        break;
-      case pipeline::LoopError::Kind::no_plan:
-        code = exit_code_for(e.search_status());
-        break;
-      case pipeline::LoopError::Kind::unreachable:
-        code = exit_unreachable;
-        break;
-      case pipeline::LoopError::Kind::invalid_plan:
-        code = exit_internal;
-        break;
-    }
-    return fail(code, std::string("error: ") + e.what());
+    return fail(exit_code(e.code()), std::string("error: ") + e.what());
   } catch (const pddl::PddlError& e) {
     out->fail(e.what());
     std::cerr << "plan-solve run: error in a generated problem:\n" << e.diagnostics().format();
@@ -256,54 +213,10 @@ int run(const RunArguments& args) {
   }
 
   // ---- outputs
-  for (const pipeline::PlanRecord& p : result.plans) {
-    const std::string suffix = p.replan == 0 ? "" : "-" + std::to_string(p.replan);
-    out->write("plan" + suffix + ".txt", p.plan_ipc);
-    out->write("targets" + suffix + ".json", robot::write_targets(p.targets, "baxter"));
-  }
-  out->write("log.jsonl", log.str());
-  // The storyboard: the steps actually executed, from the first perception, replans marked.
-  std::vector<pipeline::StoryboardPanel> panels;
-  std::vector<double> current = articulated::to_absolute(articulated::to_relative(world));
-  {
-    std::size_t plan_index = 0, step_in_plan = 0;
-    for (const pipeline::LogEntry& e : result.log) {
-      if (e.plan != plan_index) plan_index = e.plan, step_in_plan = 0;
-      const articulated::DecodedStep& s = result.plans[e.plan].steps[step_in_plan++];
-      pipeline::StoryboardPanel panel;
-      panel.title = "step " + std::to_string(e.step) + ": j" + std::to_string(s.rotation.joint) +
-                    (s.rotation.direction > 0 ? " +" : " -") + std::to_string(static_cast<int>(s.rotation.angle_deg));
-      panel.absolute_deg.clear();
-      for (int k : e.step == 1 ? result.initial_steps : result.log[e.step - 2].perceived_steps)
-        panel.absolute_deg.push_back(k * delta);
-      panel.joint = s.rotation.joint;
-      panel.direction = s.rotation.direction;
-      panel.replanned = e.plan > 0 && step_in_plan == 1;
-      panels.push_back(std::move(panel));
-    }
-    pipeline::StoryboardPanel last;
-    last.title = result.goal_reached ? "goal seen" : "last seen";
-    for (int k : result.final_steps) last.absolute_deg.push_back(k * delta);
-    panels.push_back(std::move(last));
-  }
-  std::vector<double> goal_degrees;
-  for (int k : goal_steps) goal_degrees.push_back(k * delta);
-  out->write("storyboard.svg", pipeline::storyboard_svg(config.object.object, panels, goal_degrees,
-                                                        config.object.name + ": " + std::to_string(result.log.size()) +
-                                                            " steps, " + std::to_string(result.replans) + " replans"));
-  json summary{{"goal_reached", result.goal_reached},
-               {"reason", result.reason},
-               {"replans", result.replans},
-               {"executed_steps", result.log.size()},
-               {"initial", steps_text(result.initial_steps, delta)},
-               {"goal", steps_text(goal_steps, delta)},
-               {"final", steps_text(result.final_steps, delta)},
-               {"first_plan_length", result.plans.empty() ? 0 : result.plans[0].steps.size()},
-               {"first_plan_optimal_length", result.plans.empty() ? 0 : result.plans[0].optimal_length}};
-  out->write("summary.json", summary.dump(2) + "\n");
+  for (const pipeline::ReportFile& file : pipeline::run_report(config, result)) out->write(file.name, file.text);
 
-  std::cout << "initial configuration: " << steps_text(result.initial_steps, delta) << "\n"
-            << "goal configuration:    " << steps_text(goal_steps, delta) << "\n";
+  std::cout << "initial configuration: " << pipeline::degrees_text(result.initial_steps, delta) << "\n"
+            << "goal configuration:    " << pipeline::degrees_text(goal_steps, delta) << "\n";
   if (!result.plans.empty())
     // The closed-form optimum ignores the workspace and self-collision limits the search respects, so a plan
     // that detours around them is longer without being worse.

@@ -1,25 +1,17 @@
 // plan-solve solve: parse, ground and solve a problem; the plan in IPC format, statistics on stderr or in JSON.
 
-#include <chrono>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "artiplan/pddl/parser.hpp"
-#include "artiplan/search/search.hpp"
-#include "artiplan/task/grounder.hpp"
+#include "artiplan/planner.hpp"
 #include "commands.hpp"
 
 namespace artiplan::cli {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 struct SolveOptions {
   std::string domain;
@@ -59,117 +51,76 @@ class ProgressObserver final : public search::Observer {
   bool verbose_;
 };
 
-std::string ipc_plan(const task::Task& task, const search::SearchResult& result) {
-  std::string text;
-  for (task::OperatorId o : result.plan) text += task.operator_label(o) + "\n";
-  text +=
-      "; cost = " + std::to_string(result.cost) + (task.has_action_costs() ? " (general cost)" : " (unit cost)") + "\n";
-  return text;
-}
-
-int list_engines() {
-  for (const search::EngineInfo& e : search::engines()) {
-    std::cout << std::left << std::setw(10) << e.name << " " << e.description;
-    std::cout << " [" << (e.optimal ? "optimal" : "satisficing") << (e.action_costs ? ", action costs" : "") << "]\n";
-  }
-  return exit_ok;
-}
-
 int run_solve(const SolveOptions& options) {
-  if (options.list_engines) return list_engines();
+  if (options.list_engines) return print_engines(false);
   if (options.domain.empty() || options.problem.empty())
     return bad_input(options, "plan-solve solve: error: DOMAIN and PROBLEM are required (or --list-engines)");
-  const auto start = Clock::now();
-  pddl::Diagnostics diagnostics;
-  const std::optional<pddl::Domain> domain = pddl::parse_domain_file(options.domain, diagnostics);
-  if (!domain) return bad_input(options, diagnostics.format());
-  const std::optional<pddl::Problem> problem = pddl::parse_problem_file(options.problem, *domain, diagnostics);
-  if (!problem) return bad_input(options, diagnostics.format());
-
-  task::Task task;
-  task::GroundingStatistics grounding;
-  task::GroundingOptions grounding_options;
-  if (options.time_limit > 0)  // grounding counts against the limit, and stops when it uses it up
-    grounding_options.stop = [start, limit = options.time_limit] { return seconds_since(start) >= limit; };
-  bool grounding_timed_out = false;
-  try {
-    task = task::ground(*domain, *problem, grounding_options, &grounding);
-  } catch (const task::TimeLimitError&) {
-    grounding_timed_out = true;
-  } catch (const pddl::PddlError& e) {
-    return bad_input(options, e.diagnostics().format());
-  } catch (const std::length_error& e) {
-    return bad_input(options, std::string("plan-solve solve: error: ") + e.what());
-  }
+  Budget budget;
+  if (options.time_limit > 0) budget.time_seconds = options.time_limit;  // counted from parsing
+  budget.memory_mib = options.memory_limit_mib;
+  Planner planner = Planner::from_files(options.domain, options.problem, budget);
+  if (!planner.loaded().ok()) return bad_input(options, planner.loaded().message);
+  if (!options.json && !options.quiet) std::cerr << planner.diagnostics().format();
 
   ProgressObserver observer(!options.json && !options.quiet);
   search::SearchOptions search_options;
   search_options.engine = options.engine;
-  if (options.time_limit > 0) {
-    const double used = seconds_since(start);
-    search_options.limits.time_seconds = std::max(1e-3, options.time_limit - used);
-  }
-  search_options.limits.memory_mib = options.memory_limit_mib;
   search_options.width = options.width;
   search_options.heuristic = options.heuristic;
   search_options.weight = options.weight;
   search_options.anytime = options.anytime;
   search_options.observer = &observer;
-  search::SearchResult result;
-  if (grounding_timed_out) {
-    result.status = search::Status::time_limit;
-    result.engine = options.engine;
-    result.message = "time limit reached during grounding";
-  } else {
-    result = search::solve(task, search_options);
-  }
-  const double total = seconds_since(start);
+  const Outcome outcome = planner.solve(search_options);
+  if (outcome.code == Code::bad_input) return bad_input(options, outcome.message);
 
-  const std::string plan_text = result.status == search::Status::solved ? ipc_plan(task, result) : "";
-  if (!options.plan_file.empty() && result.status == search::Status::solved) {
+  const std::string plan_text = outcome.solved() ? outcome.to_ipc() : "";
+  if (!options.plan_file.empty() && outcome.solved()) {
     try {
       write_file(options.plan_file, plan_text);
     } catch (const std::exception& e) {
       return bad_input(options, std::string("plan-solve solve: error: ") + e.what());
     }
   }
-  const search::Statistics& s = result.statistics;
+  const search::Statistics& s = outcome.statistics;
+  const std::string status = outcome.status ? search::to_string(*outcome.status) : to_string(outcome.code);
+  const bool have_task = planner.grounded();
   if (options.json) {
     nlohmann::json plan = nlohmann::json::array();
-    for (task::OperatorId o : result.plan) plan.push_back(task.operator_label(o));
-    nlohmann::json out{{"status", search::to_string(result.status)},
-                       {"engine", result.engine},
-                       {"message", result.message},
+    for (const plan::PlanStep& step : outcome.plan) plan.push_back(step.str());
+    nlohmann::json out{{"status", status},
+                       {"code", exit_code(outcome.code)},
+                       {"engine", outcome.engine.empty() ? options.engine : outcome.engine},
+                       {"message", outcome.message},
                        {"plan", plan},
-                       {"plan_length", result.plan.size()},
-                       {"cost", result.cost},
-                       {"action_costs", task.has_action_costs()},
+                       {"plan_length", outcome.plan.size()},
+                       {"cost", outcome.cost},
+                       {"action_costs", outcome.action_costs},
                        {"statistics",
                         {{"expanded", s.expanded},
                          {"generated", s.generated},
                          {"evaluated", s.evaluated},
                          {"pruned", s.pruned},
-                         {"search_seconds", s.search_seconds},
-                         {"grounding_seconds", grounding.total_seconds},
-                         {"total_seconds", total},
+                         {"parse_seconds", outcome.timings.parse_seconds},
+                         {"grounding_seconds", outcome.timings.ground_seconds},
+                         {"search_seconds", outcome.timings.search_seconds},
+                         {"total_seconds", outcome.timings.total_seconds},
                          {"peak_memory_bytes", s.peak_memory_bytes},
-                         {"operators", task.num_operators()},
-                         {"facts", task.num_facts()}}}};
-    if (result.status != search::Status::solved) out["plan"] = nullptr;
+                         {"operators", have_task ? planner.task().num_operators() : 0},
+                         {"facts", have_task ? planner.task().num_facts() : 0}}}};
+    if (!outcome.solved()) out["plan"] = nullptr;
     std::cout << out.dump(2) << "\n";
   } else {
-    if (result.status == search::Status::solved && options.plan_file.empty()) std::cout << plan_text;
+    if (outcome.solved() && options.plan_file.empty()) std::cout << plan_text;
     std::ostringstream stats;
-    stats << "status: " << search::to_string(result.status) << " (engine " << result.engine << ")\n";
-    if (!result.message.empty()) stats << "message: " << result.message << "\n";
+    stats << "status: " << status << " (engine " << (outcome.engine.empty() ? options.engine : outcome.engine) << ")\n";
+    if (!outcome.message.empty()) stats << "message: " << outcome.message << "\n";
     stats << "expanded: " << s.expanded << "\ngenerated: " << s.generated << "\nevaluated: " << s.evaluated
-          << "\nsearch time: " << s.search_seconds << " s\ntotal time: " << total
+          << "\nsearch time: " << outcome.timings.search_seconds << " s\ntotal time: " << outcome.timings.total_seconds
           << " s\npeak memory: " << (s.peak_memory_bytes + 1023) / 1024 << " KiB\n";
-    if (result.status == search::Status::solved)
-      stats << "plan length: " << result.plan.size() << "\nplan cost: " << result.cost << "\n";
-    if (!options.quiet || result.status != search::Status::solved) std::cerr << stats.str();
+    if (outcome.solved()) stats << "plan length: " << outcome.plan.size() << "\nplan cost: " << outcome.cost << "\n";
+    if (!options.quiet || !outcome.solved()) std::cerr << stats.str();
   }
-  return exit_code_for(result.status);
+  return exit_code(outcome.code);
 }
 
 }  // namespace

@@ -81,8 +81,8 @@ std::string find_bundled_domain(const std::string& problem_path) {
       continue;  // an unreadable bundled file is not the one we want
     }
   }
-  throw BadInput{problem_path + ": domain '" + *wanted + "' is not among the bundled domains in " +
-                 directory.string() + "; pass --domain"};
+  throw BadInput{problem_path + ": domain '" + *wanted + "' is not among the bundled domains in " + directory.string() +
+                 "; pass --domain"};
 }
 
 struct Inputs {
@@ -189,24 +189,23 @@ int run_targets(const TargetsOptions& options) {
 }  // namespace
 
 Command targets_command() {
-  return {"targets", "Turn a plan of an articulated-object problem into joint targets for both arms (exit 8: unreachable)",
-          [](CLI::App& app) -> Runner {
-            auto options = std::make_shared<TargetsOptions>();
-            app.add_option("--problem", options->problem, "articulated-object problem (PDDL)")->required();
-            app.add_option("--plan", options->plan, "plan in IPC format: one (action arg ...) a line")->required();
-            app.add_option("--object", options->object, "object description (JSON): link lengths, base pose")
-                ->required();
-            app.add_option("--scene", options->scene,
-                           "scene (JSON): table frame, object pose, grasp settings, arms (default: Baxter at the "
-                           "simulated table)");
-            app.add_option("--robot", options->robot, "URDF of the robot (default: the bundled Baxter)");
-            app.add_option("--domain", options->domain,
-                           "domain (PDDL; default: the bundled domain the problem's :domain names)");
-            app.add_flag("--all-infeasible", options->all_infeasible,
-                         "go on past an infeasible step and list every one");
-            app.add_option("-o,--output", options->output, "targets.json to write (default: standard output)");
-            return [options]() -> int { return run_targets(*options); };
-          }};
+  return {
+      "targets", "Turn a plan of an articulated-object problem into joint targets for both arms (exit 8: unreachable)",
+      [](CLI::App& app) -> Runner {
+        auto options = std::make_shared<TargetsOptions>();
+        app.add_option("--problem", options->problem, "articulated-object problem (PDDL)")->required();
+        app.add_option("--plan", options->plan, "plan in IPC format: one (action arg ...) a line")->required();
+        app.add_option("--object", options->object, "object description (JSON): link lengths, base pose")->required();
+        app.add_option("--scene", options->scene,
+                       "scene (JSON): table frame, object pose, grasp settings, arms (default: Baxter at the "
+                       "simulated table)");
+        app.add_option("--robot", options->robot, "URDF of the robot (default: the bundled Baxter)");
+        app.add_option("--domain", options->domain,
+                       "domain (PDDL; default: the bundled domain the problem's :domain names)");
+        app.add_flag("--all-infeasible", options->all_infeasible, "go on past an infeasible step and list every one");
+        app.add_option("-o,--output", options->output, "targets.json to write (default: standard output)");
+        return [options]() -> int { return run_targets(*options); };
+      }};
 }
 
 }  // namespace artiplan::cli

@@ -68,12 +68,8 @@ void print_text(const ValidateOptions& options, const plan::Plan& steps, const p
 }
 
 void print_json(const ValidateOptions& options, const plan::Plan& steps, const plan::ValidationResult& result) {
-  nlohmann::json out{{"valid", result.valid},
-                     {"length", result.length},
-                     {"steps_applied", result.steps_applied},
-                     {"cost", result.cost},
-                     {"metric", result.has_metric},
-                     {"summary", result.summary()}};
+  nlohmann::json out{{"valid", result.valid}, {"length", result.length},     {"steps_applied", result.steps_applied},
+                     {"cost", result.cost},   {"metric", result.has_metric}, {"summary", result.summary()}};
   if (result.valid) {
     out["failure"] = nullptr;
   } else {

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "artiplan/planner.hpp"
+
 namespace artiplan::cli {
 
 std::string domains_directory() {
@@ -46,21 +48,7 @@ void write_file(const std::string& path, const std::string& text) {
 }
 
 int exit_code_for(search::Status status) {
-  switch (status) {
-    case search::Status::solved:
-      return exit_ok;
-    case search::Status::unsolvable:
-      return exit_unsolvable;
-    case search::Status::not_found:
-      return exit_not_found;
-    case search::Status::time_limit:
-      return exit_time_limit;
-    case search::Status::memory_limit:
-      return exit_memory_limit;
-    case search::Status::unsupported:
-      return exit_unsupported;
-  }
-  return exit_internal;
+  return exit_code(code_of(status));
 }
 
 }  // namespace artiplan::cli

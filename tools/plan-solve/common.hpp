@@ -6,25 +6,24 @@
 #include <string>
 #include <vector>
 
+#include "artiplan/outcome.hpp"
 #include "artiplan/search/search.hpp"
 
 namespace artiplan::cli {
 
-/// Documented exit codes (docs/cli.md). Every subcommand uses these.
-enum ExitCode : int {
-  exit_ok = 0,            ///< success (solved, valid, written)
-  exit_invalid_plan = 1,  ///< validate: the plan is not valid
-  exit_bad_input = 2,     ///< unreadable file, PDDL/JSON error, bad option
-  exit_unsupported = 3,   ///< the input uses a feature the chosen engine or module does not support
-  exit_unsolvable = 4,    ///< proven unsolvable
-  exit_time_limit = 5,    ///< time limit reached without a plan
-  exit_memory_limit = 6,  ///< memory limit reached without a plan
-  exit_perception = 7,    ///< the image could not be read as a configuration (missing tag, ambiguity, ...)
-  exit_unreachable = 8,   ///< an arm pose of the plan cannot be reached
-  exit_aborted = 9,       ///< run: execution aborted (replan budget exhausted, goal not reached)
-  exit_not_found = 10,    ///< an incomplete engine (iw, siw) found no plan: not a proof, try a complete one
-  exit_internal = 70,     ///< a bug: please report
-};
+/// Exit codes: the numbers of artiplan::Code (artiplan/outcome.hpp is the one table; docs/cli.md prints it).
+inline constexpr int exit_ok = exit_code(Code::ok);
+inline constexpr int exit_invalid_plan = exit_code(Code::invalid_plan);
+inline constexpr int exit_bad_input = exit_code(Code::bad_input);
+inline constexpr int exit_unsupported = exit_code(Code::unsupported);
+inline constexpr int exit_unsolvable = exit_code(Code::unsolvable);
+inline constexpr int exit_time_limit = exit_code(Code::time_limit);
+inline constexpr int exit_memory_limit = exit_code(Code::memory_limit);
+inline constexpr int exit_perception = exit_code(Code::perception);
+inline constexpr int exit_unreachable = exit_code(Code::unreachable);
+inline constexpr int exit_aborted = exit_code(Code::aborted);
+inline constexpr int exit_not_found = exit_code(Code::not_found);
+inline constexpr int exit_internal = exit_code(Code::internal);
 
 /// A subcommand registers its options on `app` and returns the function that runs it.
 using Runner = std::function<int()>;
@@ -36,10 +35,10 @@ struct Command {
   Registration registration;
 };
 
-/// Directory of the bundled domains (domains/ of the source tree, or the installed copy; $ARTIPLAN_DOMAINS wins).
 /// The documented exit code of a search outcome (exit_ok for solved).
 int exit_code_for(search::Status status);
 
+/// Directory of the bundled domains (domains/ of the source tree, or the installed copy; $ARTIPLAN_DOMAINS wins).
 std::string domains_directory();
 /// A bundled data folder ("robots", "data"): in the source tree, or the installed copy under share/artiplan.
 std::string bundled_directory(const std::string& name);

@@ -6,7 +6,7 @@
 #include <functional>
 #include <vector>
 
-#include "artiplan/articulated/encoding.hpp"
+#include "artiplan/articulated/codec.hpp"
 #include "artiplan/articulated/object.hpp"
 #include "artiplan/search/search.hpp"
 #include "artiplan/task/task.hpp"
@@ -18,10 +18,9 @@ namespace artiplan::pipeline {
 bool self_colliding(const articulated::ArticulatedObject& object, const std::vector<double>& absolute_deg,
                     double clearance_m = 0.02);
 
-/// A pruner for tasks of the articulated models: decodes each state's angle-joint facts into a configuration
-/// (absolute orientations for the conditional model, joint angles for the basic one) and rejects it when `accept`
-/// says no. Facts are recognised by name, "(angle-joint dA jK)" with A in degrees.
-search::StatePruner configuration_pruner(const task::Task& task, articulated::Model model, std::size_t links,
+/// A pruner for tasks of the articulated models: reads each state's configuration through the codec's binding
+/// (absolute orientations in degrees) and rejects it when `accept` says no. The binding must outlive the pruner.
+search::StatePruner configuration_pruner(const articulated::Codec::Binding& binding,
                                          std::function<bool(const std::vector<double>& absolute_deg)> accept);
 
 }  // namespace artiplan::pipeline

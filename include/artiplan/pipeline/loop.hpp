@@ -5,6 +5,7 @@
 // seen, or abort after a bounded number of replans.
 
 #include <cstddef>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "artiplan/perception/perceive.hpp"
 #include "artiplan/pipeline/executor.hpp"
 #include "artiplan/robot/targets.hpp"
+#include "artiplan/planner.hpp"
 #include "artiplan/search/search.hpp"
 
 namespace artiplan::pipeline {
@@ -31,6 +33,20 @@ class LoopError : public std::runtime_error {
       : std::runtime_error(message), kind_(kind), search_status_(status) {}
   [[nodiscard]] Kind kind() const { return kind_; }
   [[nodiscard]] search::Status search_status() const { return search_status_; }
+  /// The outcome code (artiplan/outcome.hpp) of this error.
+  [[nodiscard]] Code code() const {
+    switch (kind_) {
+      case Kind::bad_input:
+        return Code::bad_input;
+      case Kind::no_plan:
+        return code_of(search_status_);
+      case Kind::invalid_plan:
+        return Code::internal;
+      case Kind::unreachable:
+        return Code::unreachable;
+    }
+    return Code::internal;
+  }
 
  private:
   Kind kind_;
@@ -47,6 +63,9 @@ struct LoopConfig {
   robot::TargetOptions targets;
   search::SearchOptions search;
   std::string domains_directory;              ///< where domains/articulated/*.pddl are
+  /// The reading of the first image when the caller has already made it; run_loop then starts from it instead of
+  /// capturing and perceiving a first image itself.
+  std::optional<perception::Perception> first_perception;
   std::size_t max_replans = 3;
   std::size_t max_steps = 1000;               ///< executed steps, all plans together (a safety net)
   /// Plan only through configurations where the object does not lie on itself (a search pruner).

@@ -57,18 +57,24 @@ struct ConditionalEffectView {
 };
 
 struct OperatorView {
-  std::string_view name;                ///< the action's name
+  std::string_view name;                   ///< the action's name
   std::span<const std::string> arguments;  ///< the objects it was grounded with
   std::span<const Literal> precondition;
-  std::span<const FactId> add;           ///< unconditional adds
-  std::span<const FactId> del;           ///< unconditional deletes
-  EffectId first_effect = 0;             ///< conditional effects are first_effect .. first_effect+num_effects-1
+  std::span<const FactId> add;  ///< unconditional adds
+  std::span<const FactId> del;  ///< unconditional deletes
+  EffectId first_effect = 0;    ///< conditional effects are first_effect .. first_effect+num_effects-1
   std::uint32_t num_effects = 0;
   std::int64_t cost = 1;
 };
 
 /// A ground axiom `head <- body`. Axioms are stratified: every layer is evaluated to a fixpoint before the
 /// next, and a negative body literal over a derived fact only refers to a lower layer.
+/// A fact as the ground atom it stands for: the predicate and its objects (empty for facts made in code).
+struct AtomView {
+  std::string_view predicate;
+  std::span<const std::string> arguments;
+};
+
 struct AxiomView {
   std::span<const Literal> body;
   FactId head = 0;
@@ -90,6 +96,8 @@ class Task {
   // --- facts and variables
   [[nodiscard]] const FactInfo& fact(FactId id) const { return facts_[id]; }
   [[nodiscard]] const Variable& variable(VariableId id) const { return variables_[id]; }
+  /// The ground atom of a fact, typed: callers match predicates and objects, never parse fact names.
+  [[nodiscard]] AtomView atom(FactId id) const;
   [[nodiscard]] std::span<const Variable> variables() const { return variables_; }
 
   // --- operators, effects, axioms
@@ -100,8 +108,13 @@ class Task {
   [[nodiscard]] std::string operator_label(OperatorId id) const;
 
   // --- initial state and goal
-  [[nodiscard]] std::span<const FactId> initial_facts() const { return initial_; }  ///< non-derived facts true initially
+  [[nodiscard]] std::span<const FactId> initial_facts() const {
+    return initial_;
+  }  ///< non-derived facts true initially
   [[nodiscard]] std::span<const Literal> goal() const { return goal_; }
+  /// Replaces the initial state (for replanning on the same task): the non-derived facts that hold. Throws
+  /// std::invalid_argument for a fact out of range, a derived fact, or two facts of one variable.
+  void replace_initial(std::vector<FactId> true_facts);
 
   // --- what the task uses (engines check these against what they support)
   [[nodiscard]] bool has_conditional_effects() const { return !effects_.empty(); }
@@ -138,8 +151,13 @@ class Task {
   };
 
   std::vector<FactInfo> facts_;
+  struct AtomRecord {
+    std::uint32_t predicate;  // index into names_
+    std::uint32_t args_begin, args_end;
+  };
+  std::vector<AtomRecord> atoms_;  // one per fact
   std::vector<Variable> variables_;
-  std::vector<std::string> names_;      // action names, de-duplicated
+  std::vector<std::string> names_;      // action and predicate names, de-duplicated
   std::vector<std::string> arguments_;  // operator arguments, flat
   std::vector<Literal> literals_;       // preconditions, effect conditions, axiom bodies, flat
   std::vector<FactId> fact_lists_;      // adds and deletes, flat
@@ -161,6 +179,9 @@ class Task {
 class TaskBuilder {
  public:
   FactId add_fact(std::string name, bool derived = false);
+  /// A fact with its ground atom (see Task::atom); `name` is the printable form.
+  FactId add_fact(std::string name, std::string_view predicate, std::span<const std::string> arguments,
+                  bool derived = false);
   /// Declares a mutex group as a variable; each fact may be in at most one variable.
   VariableId add_variable(std::string name, std::vector<FactId> facts, bool has_none_value);
 
@@ -185,7 +206,8 @@ class TaskBuilder {
 
  private:
   Task task_;
-  std::vector<std::string_view> name_index_;  // for de-duplicating action names (linear; few names)
+  std::uint32_t intern_name(std::string_view name);
+  std::vector<std::string_view> name_index_;  // for de-duplicating action and predicate names (linear; few names)
   bool open_operator_ = false;
 };
 
