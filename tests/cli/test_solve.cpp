@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "run_command.hpp"
 
@@ -36,5 +37,39 @@ TEST(SolveCommand, AnIncompleteEngineGivingUpIsNotCalledUnsolvable) {
   EXPECT_EQ(bfs.exit_code, 0) << bfs.err;
   fs::remove(problem);
 }
+
+TEST(SolveCommand, BadPddlIsALocatedErrorWithExitTwo) {
+  const fs::path dir = fs::temp_directory_path() / ("artiplan-solve-bad-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "domain.pddl") << "(define (domain d)\n  (:predicates (p))\n  (:action a :effect (q)))\n";
+  std::ofstream(dir / "problem.pddl") << "(define (problem p) (:domain d) (:goal (p)))\n";
+  const auto r =
+      run_plan_solve("solve '" + (dir / "domain.pddl").string() + "' '" + (dir / "problem.pddl").string() + "' --json");
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("domain.pddl:3:"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("\"bad input\""), std::string::npos) << r.out;
+  fs::remove_all(dir);
+}
+
+TEST(EnginesCommand, ListsEveryEngineWithItsCapabilities) {
+  const auto text = run_plan_solve("engines");
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  for (const char* engine : {"auto", "bfs", "astar", "iw"})
+    EXPECT_NE(text.out.find(std::string(engine) + " "), std::string::npos) << engine << "\n" << text.out;
+  const auto json = run_plan_solve("engines --json");
+  ASSERT_EQ(json.exit_code, 0);
+  EXPECT_NE(json.out.find("\"conditional_effects\""), std::string::npos) << json.out;
+}
+
+#ifdef ARTIPLAN_HAVE_PERCEPTION
+// The robot-side commands live in plan-solve-robot; plan-solve hands them on with the same arguments.
+TEST(RobotSideCommands, AreHandedOnToPlanSolveRobot) {
+  const auto r = run_plan_solve("perceive --help");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("image"), std::string::npos) << r.out;
+  const auto help = run_plan_solve("--help");
+  EXPECT_NE(help.out.find("Robot-side commands"), std::string::npos) << help.out;
+}
+#endif
 
 }  // namespace

@@ -1,6 +1,5 @@
 // plan-solve solve: parse, ground and solve a problem; the plan in IPC format, statistics on stderr or in JSON.
 
-#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -108,6 +107,10 @@ int run_solve(const SolveOptions& options) {
                          {"operators", have_task ? planner.task().num_operators() : 0},
                          {"facts", have_task ? planner.task().num_facts() : 0}}}};
     if (!outcome.solved()) out["plan"] = nullptr;
+    nlohmann::json warnings = nlohmann::json::array();
+    for (const pddl::Diagnostic& d : planner.diagnostics().all())
+      if (d.severity == pddl::Severity::warning) warnings.push_back(d.location.str() + ": " + d.message);
+    out["warnings"] = warnings;
     std::cout << out.dump(2) << "\n";
   } else {
     if (outcome.solved() && options.plan_file.empty()) std::cout << plan_text;
