@@ -1,4 +1,5 @@
 // Semantic checks of a domain: types, duplicates, declarations, then every action and derived predicate.
+#include <algorithm>
 #include <functional>
 #include <unordered_map>
 #include <unordered_set>
@@ -44,7 +45,8 @@ void declare_missing_types(Domain& domain, Diagnostics& diagnostics) {
     added.push_back(TypeDeclaration{type, {}, where});
   };
   for (const TypeDeclaration& type : domain.types) {
-    for (const std::string& parent : type.parents) declare(parent, type.location, "is used as a parent but not declared");
+    for (const std::string& parent : type.parents)
+      declare(parent, type.location, "is used as a parent but not declared");
   }
   if (!has_types_section) {
     const TypeUse use = [&](const std::string& type, const Location& where) {
@@ -66,14 +68,50 @@ void declare_missing_types(Domain& domain, Diagnostics& diagnostics) {
   domain.types.insert(domain.types.end(), added.begin(), added.end());
 }
 
+std::string parents_string(const std::vector<std::string>& parents) {
+  return parents.empty() ? std::string("object") : type_string(parents);
+}
+
+// A type declared again: with the same parent it is a plain repeat; with another parent it gets both, as
+// Fast Downward reads :types (an object of it belongs to every parent). The AST keeps one declaration per
+// type, its parents the union of all (`object` dropped when there are others: it is implied).
+void merge_repeated_types(Domain& domain, Diagnostics& diagnostics) {
+  std::unordered_map<std::string, std::size_t> first;
+  std::vector<TypeDeclaration> merged;
+  merged.reserve(domain.types.size());
+  for (TypeDeclaration& type : domain.types) {
+    const auto [it, inserted] = first.emplace(type.name, merged.size());
+    if (inserted) {
+      merged.push_back(std::move(type));
+      continue;
+    }
+    TypeDeclaration& kept = merged[it->second];
+    auto without_object = [](std::vector<std::string> parents) {
+      std::erase(parents, "object");
+      return parents;
+    };
+    std::vector<std::string> union_of = without_object(kept.parents);
+    for (const std::string& parent : without_object(type.parents)) {
+      if (std::find(union_of.begin(), union_of.end(), parent) == union_of.end()) union_of.push_back(parent);
+    }
+    if (union_of == without_object(kept.parents) && union_of == without_object(type.parents)) {
+      diagnostics.warning(type.location, "type '" + type.name + "' is declared twice (first at " + kept.location.str() +
+                                             "), with the same parent");
+    } else {
+      diagnostics.warning(type.location, "type '" + type.name + "' is declared again, under '" +
+                                             parents_string(type.parents) + "' (first at " + kept.location.str() +
+                                             ", under '" + parents_string(kept.parents) +
+                                             "'); it is a subtype of both, as Fast Downward reads it");
+    }
+    kept.parents = std::move(union_of);
+  }
+  domain.types = std::move(merged);
+}
+
 void check_type_declarations(const Domain& domain, Diagnostics& diagnostics) {
   std::unordered_map<std::string, const TypeDeclaration*> first;
   for (const TypeDeclaration& type : domain.types) {
-    const auto [it, inserted] = first.emplace(type.name, &type);
-    if (!inserted) {
-      diagnostics.error(type.location, "duplicate type '" + type.name + "' (first declared at " +
-                                           it->second->location.str() + ")");
-    }
+    first.emplace(type.name, &type);
     if (type.name == "object" && !type.parents.empty()) {
       diagnostics.warning(type.location, "'object' is the root type; its parents are ignored");
     }
@@ -115,6 +153,56 @@ void check_unique(const std::vector<T>& items, const std::function<const std::st
   }
 }
 
+// A predicate declared twice with the same parameter types is a harmless repeat (dropped); with other
+// parameters it is ambiguous, and the duplicate check reports it.
+void merge_repeated_predicates(Domain& domain, Diagnostics& diagnostics) {
+  std::unordered_map<std::string, std::size_t> first;
+  std::vector<PredicateDeclaration> kept;
+  kept.reserve(domain.predicates.size());
+  auto same_signature = [](const PredicateDeclaration& a, const PredicateDeclaration& b) {
+    if (a.parameters.size() != b.parameters.size()) return false;
+    for (std::size_t i = 0; i < a.parameters.size(); ++i) {
+      const std::vector<std::string>& x = a.parameters[i].types;
+      const std::vector<std::string>& y = b.parameters[i].types;
+      if (x != y && !(x.empty() && y == std::vector<std::string>{"object"}) &&
+          !(y.empty() && x == std::vector<std::string>{"object"})) {
+        return false;
+      }
+    }
+    return true;
+  };
+  for (PredicateDeclaration& predicate : domain.predicates) {
+    const auto [it, inserted] = first.emplace(predicate.name, kept.size());
+    if (!inserted && same_signature(kept[it->second], predicate)) {
+      diagnostics.warning(predicate.location, "predicate '" + predicate.name + "' is declared twice (first at " +
+                                                  kept[it->second].location.str() +
+                                                  "), identically; ignoring this one");
+      continue;
+    }
+    kept.push_back(std::move(predicate));
+  }
+  domain.predicates = std::move(kept);
+}
+
+// A constant declared twice with the same type is a harmless repeat (dropped, as for problem objects);
+// with another type the duplicate check reports it.
+void drop_repeated_constants(Domain& domain, Diagnostics& diagnostics) {
+  std::unordered_map<std::string, std::size_t> first;
+  std::vector<TypedName> kept;
+  kept.reserve(domain.constants.size());
+  for (TypedName& constant : domain.constants) {
+    const auto [it, inserted] = first.emplace(constant.name, kept.size());
+    if (!inserted && kept[it->second].types == constant.types) {
+      diagnostics.warning(constant.location, "constant '" + constant.name + "' is declared twice (first at " +
+                                                 kept[it->second].location.str() +
+                                                 "), with the same type; ignoring this one");
+      continue;
+    }
+    kept.push_back(std::move(constant));
+  }
+  domain.constants = std::move(kept);
+}
+
 // A derived predicate missing from :predicates is declared from its head (unambiguous) with a warning.
 void declare_missing_derived(Domain& domain, Diagnostics& diagnostics) {
   std::unordered_set<std::string> declared;
@@ -151,23 +239,26 @@ void declare_total_cost_if_used(Domain& domain, Diagnostics& diagnostics) {
 
 void check_domain(Domain& domain, Diagnostics& diagnostics) {
   check_requirement_names(domain.requirements, diagnostics);
+  merge_repeated_types(domain, diagnostics);
   declare_missing_types(domain, diagnostics);
+  merge_repeated_predicates(domain, diagnostics);
   declare_missing_derived(domain, diagnostics);
   declare_total_cost_if_used(domain, diagnostics);
   check_type_declarations(domain, diagnostics);
 
   Features features;
   if (!domain.types.empty()) features.use(Features::typing, domain.types.front().location, ":types");
-  check_unique<TypedName>(domain.constants, [](const TypedName& c) -> const std::string& { return c.name; },
-                          "constant", diagnostics);
-  check_unique<PredicateDeclaration>(domain.predicates,
-                                     [](const PredicateDeclaration& p) -> const std::string& { return p.name; },
-                                     "predicate", diagnostics);
-  check_unique<FunctionDeclaration>(domain.functions,
-                                    [](const FunctionDeclaration& f) -> const std::string& { return f.name; },
-                                    "function", diagnostics);
-  check_unique<Action>(domain.actions, [](const Action& a) -> const std::string& { return a.name; }, "action",
-                       diagnostics);
+  drop_repeated_constants(domain, diagnostics);
+  check_unique<TypedName>(
+      domain.constants, [](const TypedName& c) -> const std::string& { return c.name; }, "constant", diagnostics);
+  check_unique<PredicateDeclaration>(
+      domain.predicates, [](const PredicateDeclaration& p) -> const std::string& { return p.name; }, "predicate",
+      diagnostics);
+  check_unique<FunctionDeclaration>(
+      domain.functions, [](const FunctionDeclaration& f) -> const std::string& { return f.name; }, "function",
+      diagnostics);
+  check_unique<Action>(
+      domain.actions, [](const Action& a) -> const std::string& { return a.name; }, "action", diagnostics);
 
   const Symbols symbols(domain);
   FormulaChecker checker(symbols, diagnostics, features, nullptr);

@@ -22,8 +22,8 @@ void FormulaChecker::variable_list(const std::vector<TypedName>& variables, cons
     const TypedName& variable = variables[i];
     for (std::size_t j = 0; j < i; ++j) {
       if (variables[j].name == variable.name) {
-        const std::string message = std::string("duplicate ") + what + " '" + variable.name +
-                                    "' (first declared at " + variables[j].location.str() + ")";
+        const std::string message = std::string("duplicate ") + what + " '" + variable.name + "' (first declared at " +
+                                    variables[j].location.str() + ")";
         if (in_declaration) {
           diagnostics_.warning(variable.location, message);
         } else {
@@ -137,9 +137,16 @@ void FormulaChecker::atom(const Atom& atom, const Scope& scope, bool in_effect) 
     if (symbols_.function(atom.predicate) != nullptr) {
       diagnostics_.error(atom.location, "'" + atom.predicate + "' is a function, not a predicate");
     } else {
-      diagnostics_.error(atom.location, "unknown predicate '" + atom.predicate + "'");
+      std::string message = "unknown predicate '" + atom.predicate + "'";
+      if (symbols_.has_type(atom.predicate)) {
+        message += " ('" + atom.predicate +
+                   "' is a type; a type used as a unary predicate is not supported: "
+                   "give the variable that type instead)";
+      }
+      diagnostics_.error(atom.location, std::move(message));
     }
-    for (std::size_t i = 0; i < atom.arguments.size(); ++i) argument(atom.arguments[i], scope, nullptr, i, atom.predicate);
+    for (std::size_t i = 0; i < atom.arguments.size(); ++i)
+      argument(atom.arguments[i], scope, nullptr, i, atom.predicate);
     return;
   }
   if (in_effect && symbols_.is_derived(atom.predicate)) {
@@ -180,8 +187,8 @@ void FormulaChecker::argument(const Term& term, const Scope& scope, const std::v
   if (term.is_variable()) {
     const TypedName* variable = scope.find(term.name);
     if (variable == nullptr) {
-      diagnostics_.error(term.location, "undefined variable '" + term.name +
-                                            "' (not bound by the parameters or a quantifier)");
+      diagnostics_.error(term.location,
+                         "undefined variable '" + term.name + "' (not bound by the parameters or a quantifier)");
       return;
     }
     if (wanted != nullptr && !symbols_.overlaps(variable->types, *wanted)) {
@@ -203,8 +210,7 @@ void FormulaChecker::argument(const Term& term, const Scope& scope, const std::v
   }
   if (wanted != nullptr && !symbols_.fits(object->types, *wanted)) {
     diagnostics_.error(term.location, "type mismatch: " + position() + " must be of type '" + type_string(*wanted) +
-                                          "', but '" + term.name + "' is of type '" + type_string(object->types) +
-                                          "'");
+                                          "', but '" + term.name + "' is of type '" + type_string(object->types) + "'");
   }
 }
 

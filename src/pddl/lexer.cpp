@@ -8,8 +8,43 @@
 namespace artiplan::pddl::detail {
 namespace {
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
-bool ends_name(char c) { return is_space(c) || c == '(' || c == ')' || c == ';'; }
+bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
+}
+bool ends_name(char c) {
+  return is_space(c) || c == '(' || c == ')' || c == ';';
+}
+bool is_letter(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
+}
+
+// Warnings for repaired tokens, capped so that a generated file with the same quirk on every line gives a
+// short report: the first few located, then one count.
+class QuirkReporter {
+ public:
+  QuirkReporter(const std::shared_ptr<const SourceFile>& file, Diagnostics& diagnostics)
+      : file_(file), diagnostics_(diagnostics) {}
+  void warn(std::uint32_t line, std::uint32_t column, std::string message) {
+    if (++count_ <= kLocated) {
+      diagnostics_.warning(Location{file_, line, column}, std::move(message));
+    } else if (!first_unreported_.known()) {
+      first_unreported_ = Location{file_, line, column};
+    }
+  }
+  void finish() {
+    if (count_ > kLocated) {
+      diagnostics_.warning(first_unreported_,
+                           std::to_string(count_ - kLocated) + " more repaired tokens like the above, the first here");
+    }
+  }
+
+ private:
+  static constexpr std::size_t kLocated = 20;
+  const std::shared_ptr<const SourceFile>& file_;
+  Diagnostics& diagnostics_;
+  std::size_t count_ = 0;
+  Location first_unreported_;
+};
 
 Location location_of(const std::shared_ptr<const SourceFile>& file, const Token& token) {
   return Location{file, token.line, token.column};
@@ -21,8 +56,8 @@ std::string_view text_of(const LexedText& lexed, const Token& token) {
 
 bool is_section_keyword(std::string_view name) {
   static constexpr std::string_view kSections[] = {
-      ":requirements", ":types", ":constants", ":predicates", ":functions", ":action", ":derived",
-      ":durative-action", ":domain", ":objects", ":init", ":goal", ":metric", ":constraints"};
+      ":requirements",    ":types",  ":constants", ":predicates", ":functions", ":action", ":derived",
+      ":durative-action", ":domain", ":objects",   ":init",       ":goal",      ":metric", ":constraints"};
   for (std::string_view section : kSections) {
     if (name == section) return true;
   }
@@ -71,6 +106,13 @@ LexedText lex(const std::shared_ptr<const SourceFile>& file, Diagnostics& diagno
   std::vector<std::uint32_t> stray_closes;
   const std::size_t size = text.size();
   std::size_t i = 0;
+  QuirkReporter quirks(file, diagnostics);
+  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) {
+    // Windows editors write it; columns count from after it, as an editor shows them.
+    quirks.warn(1, 1, "UTF-8 byte order mark at the start of the file ignored");
+    i = line_start = 3;
+  }
+  bool reported_non_ascii = false;
   while (i < size) {
     const char c = text[i];
     if (c == '\n') {
@@ -86,10 +128,25 @@ LexedText lex(const std::shared_ptr<const SourceFile>& file, Diagnostics& diagno
       while (i < size && text[i] != '\n') ++i;
       continue;
     }
+    const auto column = static_cast<std::uint32_t>(i - line_start + 1);
+    if (c == '#' && i + 1 < size && text[i + 1] == '|') {
+      // Common Lisp block comments are no PDDL: neither FF nor Fast Downward reads them.
+      diagnostics.error(Location{file, line, column},
+                        "block comment '#| ... |#' is not PDDL (FF and Fast Downward refuse it); use ';' comments");
+      std::size_t end = text.find("|#", i + 2);
+      end = end == std::string::npos ? size : end + 2;
+      for (; i < end; ++i) {
+        if (text[i] == '\n') {
+          ++line;
+          line_start = i + 1;
+        }
+      }
+      continue;
+    }
     Token token;
     token.offset = static_cast<std::uint32_t>(i);
     token.line = line;
-    token.column = static_cast<std::uint32_t>(i - line_start + 1);
+    token.column = column;
     const auto index = static_cast<std::uint32_t>(out.tokens.size());
     if (c == '(') {
       token.kind = TokenKind::open;
@@ -107,15 +164,46 @@ LexedText lex(const std::shared_ptr<const SourceFile>& file, Diagnostics& diagno
         open_stack.pop_back();
       }
       ++i;
+    } else if (c == '-' && i + 1 < size && is_letter(text[i + 1])) {
+      // `?j -joint`: a name never starts with '-', so this is the typed-list dash glued to its type.
+      std::size_t end = i + 1;
+      while (end < size && !ends_name(text[end]) && text[end] != '?') ++end;
+      quirks.warn(line, column,
+                  "'-' glued to the type name '" + std::string(text, i + 1, end - i - 1) + "'; read as '- " +
+                      std::string(text, i + 1, end - i - 1) + "'");
+      token.kind = TokenKind::name;
+      token.length = 1;
+      ++i;
     } else {
       token.kind = TokenKind::name;
       std::size_t end = i + 1;
-      while (end < size && !ends_name(text[end])) ++end;
+      bool non_ascii = (static_cast<unsigned char>(c) & 0x80) != 0;
+      while (end < size && !ends_name(text[end]) && text[end] != '?') {
+        non_ascii |= (static_cast<unsigned char>(text[end]) & 0x80) != 0;
+        ++end;
+      }
+      if (end < size && text[end] == '?') {
+        // `(aircraft?a)`: '?' cannot occur inside a name; it starts the next variable.
+        std::size_t run_end = end + 1;
+        while (run_end < size && !ends_name(text[run_end])) ++run_end;
+        const std::string run(text, i, run_end - i);
+        quirks.warn(line, static_cast<std::uint32_t>(end - line_start + 1),
+                    "'?' inside the name '" + run + "'; read as '" + std::string(text, i, end - i) +
+                        "' followed by a variable");
+      }
+      if (non_ascii && !reported_non_ascii) {
+        reported_non_ascii = true;
+        diagnostics.error(Location{file, line, column},
+                          "non-ASCII character in the name '" + std::string(text, i, end - i) +
+                              "' (PDDL names are ASCII; FF and Fast Downward refuse it too; any bytes are fine in "
+                              "';' comments)");
+      }
       token.length = static_cast<std::uint32_t>(end - i);
       i = end;
     }
     out.tokens.push_back(token);
   }
+  quirks.finish();
   Token end_token;
   end_token.kind = TokenKind::end;
   end_token.offset = static_cast<std::uint32_t>(size);

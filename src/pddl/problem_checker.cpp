@@ -11,18 +11,20 @@ namespace {
 
 void check_domain_name(const Problem& problem, const Domain& domain, Diagnostics& diagnostics) {
   if (problem.domain_name.empty()) {
-    diagnostics.warning(problem.location, "the problem has no (:domain ...) section; assuming domain '" +
-                                              domain.name + "'");
+    diagnostics.warning(problem.location,
+                        "the problem has no (:domain ...) section; assuming domain '" + domain.name + "'");
   } else if (problem.domain_name != domain.name) {
     diagnostics.error(problem.domain_name_location, "the problem is for domain '" + problem.domain_name +
                                                         "', but the domain given is '" + domain.name + "'");
   }
 }
 
-// Objects: known types, no duplicates; an object that repeats a domain constant with the same type is
+// Objects: known types; an object that repeats a domain constant or an earlier object with the same type is
 // dropped with a warning (IPC files do this), one with another type is an error.
-void check_objects(Problem& problem, const Symbols& symbols, Diagnostics& diagnostics, Features& features) {
-  NameMap<bool> seen;
+void check_objects(Problem& problem, const Symbols& symbols, bool typed_domain, Diagnostics& diagnostics,
+                   Features& features) {
+  NameMap<std::size_t> seen;  // name -> index of its first declaration
+  std::vector<const TypedName*> untyped;
   seen.reserve(problem.objects.size());
   // Names only: the map is rebuilt with pointers once the kept objects are final.
   std::vector<bool> keep(problem.objects.size(), true);
@@ -50,11 +52,32 @@ void check_objects(Problem& problem, const Symbols& symbols, Diagnostics& diagno
       dropped = true;
       continue;
     }
-    if (!seen.emplace(object.name, true).second) {
-      diagnostics.error(object.location, "duplicate object '" + object.name + "'");
+    const auto [first, inserted] = seen.emplace(object.name, i);
+    if (!inserted) {
+      const TypedName& earlier = problem.objects[first->second];
+      if (symbols.fits(object.types, earlier.types) && symbols.fits(earlier.types, object.types)) {
+        diagnostics.warning(object.location, "object '" + object.name + "' is declared twice (first at " +
+                                                 earlier.location.str() + "), with the same type; ignoring this one");
+      } else {
+        diagnostics.error(object.location, "duplicate object '" + object.name + "' of type '" +
+                                               type_string(object.types) + "' (first declared at " +
+                                               earlier.location.str() + " of type '" + type_string(earlier.types) +
+                                               "')");
+      }
       keep[i] = false;
       dropped = true;
+      continue;
     }
+    if (object.types.empty() && typed_domain) untyped.push_back(&object);
+  }
+  if (!untyped.empty()) {
+    std::string names;
+    for (std::size_t k = 0; k < untyped.size() && k < 5; ++k) names += (k ? ", '" : "'") + untyped[k]->name + "'";
+    if (untyped.size() > 5) names += ", ...";
+    diagnostics.warning(untyped.front()->location,
+                        std::to_string(untyped.size()) + (untyped.size() == 1 ? " object has" : " objects have") +
+                            " no type in a typed domain (" + names + "); of type object, " +
+                            (untyped.size() == 1 ? "it fits" : "they fit") + " only parameters of type object");
   }
   if (!dropped) return;
   std::vector<TypedName> kept;
@@ -71,7 +94,7 @@ void check_problem(Problem& problem, const Domain& domain, Diagnostics& diagnost
   check_requirement_names(problem.requirements, diagnostics);
   const Symbols symbols(domain);
   Features features;
-  check_objects(problem, symbols, diagnostics, features);
+  check_objects(problem, symbols, !domain.types.empty(), diagnostics, features);
 
   NameMap<const TypedName*> objects;
   objects.reserve(problem.objects.size());

@@ -51,6 +51,17 @@ bool Symbols::is_subtype(std::string_view sub, std::string_view super) const {
   return subtype_[sub_it->second][super_it->second];
 }
 
+bool Symbols::have_common_subtype(std::string_view a, std::string_view b) const {
+  // With several parents per type (a type declared twice), unrelated types can share a subtype.
+  const auto a_it = type_index_.find(a);
+  const auto b_it = type_index_.find(b);
+  if (a_it == type_index_.end() || b_it == type_index_.end()) return false;
+  for (const std::vector<bool>& row : subtype_) {
+    if (row[a_it->second] && row[b_it->second]) return true;
+  }
+  return false;
+}
+
 bool Symbols::fits(const std::vector<std::string>& value, const std::vector<std::string>& wanted) const {
   if (wanted.empty()) return true;
   auto fits_one = [&](std::string_view type) {
@@ -70,7 +81,7 @@ bool Symbols::overlaps(const std::vector<std::string>& a, const std::vector<std:
   if (a.empty() || b.empty()) return true;
   for (const std::string& x : a) {
     for (const std::string& y : b) {
-      if (is_subtype(x, y) || is_subtype(y, x)) return true;
+      if (is_subtype(x, y) || is_subtype(y, x) || have_common_subtype(x, y)) return true;
     }
   }
   return false;

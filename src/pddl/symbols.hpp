@@ -28,9 +28,11 @@ class Symbols {
   [[nodiscard]] bool has_type(std::string_view name) const { return type_index_.find(name) != type_index_.end(); }
   /// True when every type in `value` is a subtype of one in `wanted` (empty lists mean object).
   [[nodiscard]] bool fits(const std::vector<std::string>& value, const std::vector<std::string>& wanted) const;
-  /// True when some object could have both types: one list has a type related to one in the other.
+  /// True when some object could have both types: a type in one list and one in the other share a subtype.
   [[nodiscard]] bool overlaps(const std::vector<std::string>& a, const std::vector<std::string>& b) const;
   [[nodiscard]] bool is_subtype(std::string_view sub, std::string_view super) const;
+  /// True when some type is below both (possible once a type has several parents).
+  [[nodiscard]] bool have_common_subtype(std::string_view a, std::string_view b) const;
 
   [[nodiscard]] const PredicateDeclaration* predicate(std::string_view name) const { return find(predicates_, name); }
   [[nodiscard]] const FunctionDeclaration* function(std::string_view name) const { return find(functions_, name); }
@@ -44,7 +46,7 @@ class Symbols {
     return it == map.end() ? nullptr : it->second;
   }
 
-  NameMap<std::uint32_t> type_index_;  // type name -> row of subtype_
+  NameMap<std::uint32_t> type_index_;       // type name -> row of subtype_
   std::vector<std::vector<bool>> subtype_;  // subtype_[a][b]: a is b or below it (types are few)
   NameMap<const PredicateDeclaration*> predicates_;
   NameMap<const FunctionDeclaration*> functions_;

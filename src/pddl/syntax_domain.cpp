@@ -18,8 +18,12 @@ void SyntaxParser::domain_section(Domain& domain) {
   const std::uint32_t open = expect_open("a section");
   const Token& keyword_token = expect_name("a section keyword such as :predicates or :action");
   const std::string_view keyword = text(keyword_token);
+  if (keyword == ":requirements" || keyword == ":types" || keyword == ":constants" || keyword == ":predicates" ||
+      keyword == ":functions") {
+    repeated_section(keyword_token, false);
+  }
   if (keyword == ":requirements") {
-    std::vector<Name> more = requirements();
+    std::vector<Name> more = requirements(keyword_token);
     domain.requirements.insert(domain.requirements.end(), more.begin(), more.end());
   } else if (keyword == ":types") {
     for (TypedName& type : typed_list(ListKind::types)) {
@@ -58,7 +62,8 @@ std::vector<PredicateDeclaration> SyntaxParser::predicate_declarations() {
   while (!at_close()) {
     const std::uint32_t open = expect_open("a predicate declaration such as (on ?x ?y)");
     const Token& name = expect_name("a predicate name");
-    if (text(name).front() == '?' || text(name).front() == ':') fail(name, "expected a predicate name, found " + describe(name));
+    if (text(name).front() == '?' || text(name).front() == ':')
+      fail(name, "expected a predicate name, found " + describe(name));
     PredicateDeclaration declaration{std::string(text(name)), typed_list(ListKind::variables),
                                      location(lexed_.tokens[open])};
     next();
@@ -83,7 +88,8 @@ std::vector<FunctionDeclaration> SyntaxParser::function_declarations() {
     }
     const std::uint32_t open = expect_open("a function declaration such as (total-cost)");
     const Token& name = expect_name("a function name");
-    if (text(name).front() == '?' || text(name).front() == ':') fail(name, "expected a function name, found " + describe(name));
+    if (text(name).front() == '?' || text(name).front() == ':')
+      fail(name, "expected a function name, found " + describe(name));
     FunctionDeclaration declaration;
     declaration.name = std::string(text(name));
     declaration.parameters = typed_list(ListKind::variables);
@@ -98,7 +104,8 @@ Action SyntaxParser::action(std::uint32_t open_index) {
   Action out;
   out.location = location(lexed_.tokens[open_index]);
   const Token& name = expect_name("the action name");
-  if (text(name).front() == ':' || text(name).front() == '?') fail(name, "expected the action name, found " + describe(name));
+  if (text(name).front() == ':' || text(name).front() == '?')
+    fail(name, "expected the action name, found " + describe(name));
   out.name = std::string(text(name));
   bool seen_parameters = false, seen_precondition = false, seen_effect = false;
   while (!at_close()) {
@@ -126,8 +133,8 @@ Action SyntaxParser::action(std::uint32_t open_index) {
       fail(keyword_token, "section " + describe(keyword_token) + " inside action '" + out.name +
                               "' (a ')' is probably missing before it)");
     } else {
-      fail(keyword_token, "unknown action keyword " + describe(keyword_token) +
-                              " (expected :parameters, :precondition or :effect)");
+      fail(keyword_token,
+           "unknown action keyword " + describe(keyword_token) + " (expected :parameters, :precondition or :effect)");
     }
   }
   next();

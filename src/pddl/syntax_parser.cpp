@@ -41,7 +41,9 @@ std::string_view SyntaxParser::text(const Token& token) const {
   return std::string_view(lexed_.lowered).substr(token.offset, token.length);
 }
 
-Location SyntaxParser::location(const Token& token) const { return Location{file_, token.line, token.column}; }
+Location SyntaxParser::location(const Token& token) const {
+  return Location{file_, token.line, token.column};
+}
 
 std::string SyntaxParser::describe(const Token& token) const {
   switch (token.kind) {
@@ -105,6 +107,19 @@ void SyntaxParser::unsupported(const Token& token, std::string_view construct, s
   fail(token, std::move(message));
 }
 
+void SyntaxParser::repeated_section(const Token& keyword_token, bool ambiguous) {
+  const std::string_view keyword = text(keyword_token);
+  for (const auto& [seen, where] : sections_seen_) {
+    if (seen != keyword) continue;
+    const std::string message =
+        "a second " + describe(keyword_token) + " section (the first is at " + where.str() + ")";
+    if (ambiguous) fail(keyword_token, message);
+    diagnostics_.warning(location(keyword_token), message + "; reading both");
+    return;
+  }
+  sections_seen_.emplace_back(keyword, location(keyword_token));
+}
+
 void SyntaxParser::skip_past(std::uint32_t open_index) {
   const std::uint32_t close = lexed_.tokens[open_index].match;
   pos_ = std::min<std::size_t>(close + 1, lexed_.tokens.size() - 1);
@@ -123,7 +138,8 @@ std::vector<std::string> SyntaxParser::type_expression() {
     return types;
   }
   const Token& name = expect_name("a type name after '-'");
-  if (text(name).front() == '?' || text(name).front() == ':') fail(name, "expected a type name, found " + describe(name));
+  if (text(name).front() == '?' || text(name).front() == ':')
+    fail(name, "expected a type name, found " + describe(name));
   return {std::string(text(name))};
 }
 
@@ -133,7 +149,9 @@ std::vector<TypedName> SyntaxParser::typed_list(ListKind kind) {
   while (!at_close()) {
     const Token& token = peek();
     if (token.kind != TokenKind::name) {
-      const char* what = kind == ListKind::variables ? "a variable" : kind == ListKind::types ? "a type name" : "an object name";
+      const char* what = kind == ListKind::variables ? "a variable"
+                         : kind == ListKind::types   ? "a type name"
+                                                     : "an object name";
       fail(token, std::string("expected ") + what + ", found " + describe(token));
     }
     if (text(token) == "-") {
@@ -160,8 +178,14 @@ std::vector<TypedName> SyntaxParser::typed_list(ListKind kind) {
   return items;
 }
 
-std::vector<Name> SyntaxParser::requirements() {
+std::vector<Name> SyntaxParser::requirements(const Token& keyword_token) {
   std::vector<Name> out;
+  if (at_close()) {
+    // `(:requirements)`: the default, said explicitly in the AST so that later checks see it declared.
+    diagnostics_.warning(location(keyword_token), "empty :requirements section; assuming :strips");
+    out.push_back(Name{":strips", location(keyword_token)});
+    return out;
+  }
   while (!at_close()) {
     const Token& token = expect_name("a requirement such as :strips");
     if (text(token).front() != ':') fail(token, "expected a requirement such as :strips, found " + describe(token));
@@ -180,7 +204,8 @@ Term SyntaxParser::term(bool allow_variables) {
   if (token.kind != TokenKind::name) fail(token, "expected a term (a variable or an object), found " + describe(token));
   const std::string_view name = text(token);
   if (name.front() == '?' && !allow_variables) fail(token, "a variable is not allowed here: " + describe(token));
-  if (name.front() == ':' || name == "-") fail(token, "expected a term (a variable or an object), found " + describe(token));
+  if (name.front() == ':' || name == "-")
+    fail(token, "expected a term (a variable or an object), found " + describe(token));
   next();
   return Term{std::string(name), location(token)};
 }
@@ -303,7 +328,8 @@ Effect SyntaxParser::effect_inner(std::uint32_t open_index) {
     const std::uint32_t open = expect_open("the increased fluent, (total-cost)");
     const Token& fluent = expect_name("the fluent total-cost");
     if (text(fluent) != "total-cost") {
-      unsupported(fluent, "increasing the fluent " + describe(fluent), "numeric fluents; only (total-cost) can be increased");
+      unsupported(fluent, "increasing the fluent " + describe(fluent),
+                  "numeric fluents; only (total-cost) can be increased");
     }
     out.atom.predicate = "total-cost";
     out.atom.location = location(lexed_.tokens[open]);
@@ -311,8 +337,10 @@ Effect SyntaxParser::effect_inner(std::uint32_t open_index) {
     expect_close("(total-cost)");
     out.value = numeric_expression();
   } else if (keyword == "decrease" || keyword == "assign" || keyword == "scale-up" || keyword == "scale-down") {
-    unsupported(head, "the numeric effect '" + std::string(keyword) + "'", "numeric fluents; only (increase (total-cost) ...)");
-  } else if (keyword == "at" && peek(1).kind == TokenKind::name && (text(peek(1)) == "start" || text(peek(1)) == "end")) {
+    unsupported(head, "the numeric effect '" + std::string(keyword) + "'",
+                "numeric fluents; only (increase (total-cost) ...)");
+  } else if (keyword == "at" && peek(1).kind == TokenKind::name &&
+             (text(peek(1)) == "start" || text(peek(1)) == "end")) {
     unsupported(head, "'at " + std::string(text(peek(1))) + "'", ":durative-actions");
   } else if (keyword == "or" || keyword == "exists" || keyword == "imply") {
     fail(head, "'" + std::string(keyword) + "' is a condition, not an effect");
@@ -354,7 +382,8 @@ NumericExpression SyntaxParser::numeric_expression() {
   if (head.kind == TokenKind::name) {
     const std::string_view name = text(head);
     if (name == "+" || name == "-" || name == "*" || name == "/") {
-      unsupported(head, "the arithmetic operator '" + std::string(name) + "'", "numeric fluents; use a number or (f args)");
+      unsupported(head, "the arithmetic operator '" + std::string(name) + "'",
+                  "numeric fluents; use a number or (f args)");
     }
   }
   next();
@@ -385,8 +414,9 @@ std::optional<std::uint32_t> SyntaxParser::define_header(std::string_view kind, 
     const Token& kind_token = expect_name(quoted_kind);
     if (text(kind_token) != kind) {
       fail(kind_token, "expected " + quoted_kind + ", found " + describe(kind_token) +
-                           (text(kind_token) == "domain" ? " (this looks like a domain file)"
-                            : text(kind_token) == "problem" ? " (this looks like a problem file)" : ""));
+                           (text(kind_token) == "domain"    ? " (this looks like a domain file)"
+                            : text(kind_token) == "problem" ? " (this looks like a problem file)"
+                                                            : ""));
     }
     name = std::string(text(expect_name("the " + std::string(kind) + " name")));
     if (!at_close()) fail(peek(), "expected ')' after the " + std::string(kind) + " name, found " + describe(peek()));

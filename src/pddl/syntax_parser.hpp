@@ -58,6 +58,9 @@ class SyntaxParser {
   void expect_keyword(std::string_view keyword);
   [[noreturn]] void fail(const Token& token, std::string message);
   [[noreturn]] void unsupported(const Token& token, std::string_view construct, std::string_view why);
+  /// A section keyword seen again: warns (the sections are read one after the other) or, when a second
+  /// one would be ambiguous (`:goal`, `:metric`, `:domain`), reports an error.
+  void repeated_section(const Token& keyword_token, bool ambiguous);
   /// Moves the cursor just past the ')' that closes the '(' at `open_index`.
   void skip_past(std::uint32_t open_index);
 
@@ -65,7 +68,7 @@ class SyntaxParser {
   enum class ListKind { variables, objects, types };
   std::vector<TypedName> typed_list(ListKind kind);
   std::vector<std::string> type_expression();
-  std::vector<Name> requirements();
+  std::vector<Name> requirements(const Token& keyword_token);
   Term term(bool allow_variables);
   std::vector<Term> terms_until_close(bool allow_variables);
   Condition condition();
@@ -101,6 +104,7 @@ class SyntaxParser {
   Diagnostics& diagnostics_;
   std::size_t pos_ = 0;
   int depth_ = 0;
+  std::vector<std::pair<std::string_view, Location>> sections_seen_;  // (keyword, where) of each section
 };
 
 template <typename Fn>

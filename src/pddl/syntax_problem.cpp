@@ -19,12 +19,14 @@ void SyntaxParser::problem_section(Problem& problem) {
   const std::uint32_t open = expect_open("a section");
   const Token& keyword_token = expect_name("a section keyword such as :objects or :init");
   const std::string_view keyword = text(keyword_token);
+  if (keyword == ":requirements" || keyword == ":objects" || keyword == ":init") repeated_section(keyword_token, false);
+  if (keyword == ":domain" || keyword == ":goal" || keyword == ":metric") repeated_section(keyword_token, true);
   if (keyword == ":domain") {
     const Token& name = expect_name("the domain name");
     problem.domain_name = std::string(text(name));
     problem.domain_name_location = location(name);
   } else if (keyword == ":requirements") {
-    std::vector<Name> more = requirements();
+    std::vector<Name> more = requirements(keyword_token);
     problem.requirements.insert(problem.requirements.end(), more.begin(), more.end());
   } else if (keyword == ":objects") {
     append(problem.objects, typed_list(ListKind::objects));
@@ -82,7 +84,8 @@ void SyntaxParser::init_element(Problem& problem) {
     double ignored = 0;
     const std::string_view maybe_time = text(peek());
     if (std::from_chars(maybe_time.data(), maybe_time.data() + maybe_time.size(), ignored).ec == std::errc()) {
-      unsupported(head, "the timed initial literal '(at " + std::string(maybe_time) + " ...)'", ":timed-initial-literals");
+      unsupported(head, "the timed initial literal '(at " + std::string(maybe_time) + " ...)'",
+                  ":timed-initial-literals");
     }
   }
   if (name == "not") {
@@ -106,7 +109,8 @@ Metric SyntaxParser::metric(std::uint32_t) {
   Metric out;
   const Token& direction = expect_name("'minimize'");
   out.location = location(direction);
-  if (text(direction) == "maximize") unsupported(direction, "':metric maximize'", "only (:metric minimize (total-cost))");
+  if (text(direction) == "maximize")
+    unsupported(direction, "':metric maximize'", "only (:metric minimize (total-cost))");
   if (text(direction) != "minimize") fail(direction, "expected 'minimize', found " + describe(direction));
   const Token& start = peek();
   out.expression = numeric_expression();

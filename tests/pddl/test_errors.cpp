@@ -49,7 +49,8 @@ TEST(PddlErrors, UnknownSection) {
 }
 
 TEST(PddlErrors, UnknownActionKeyword) {
-  const auto result = parse_domain_text("(define (domain d) (:predicates (p))\n (:action a :parameter () :effect (p)))");
+  const auto result =
+      parse_domain_text("(define (domain d) (:predicates (p))\n (:action a :parameter () :effect (p)))");
   EXPECT_FALSE(result.domain);
   expect_error_at(result.diagnostics, "unknown action keyword ':parameter'", 2, 13);
 }
@@ -72,7 +73,8 @@ TEST(PddlErrors, UnknownPredicateInEffectAndInit) {
   const auto domain = parse_domain_text("(define (domain d) (:predicates (p))\n (:action a :effect (and (p) (r))))");
   expect_error_at(domain.diagnostics, "unknown predicate 'r'", 2, 30);  // at the atom's '('
 
-  const auto problem = parse_problem_text("(define (problem p) (:domain mini-logistics)\n (:init (parked)) (:goal (and)))");
+  const auto problem =
+      parse_problem_text("(define (problem p) (:domain mini-logistics)\n (:init (parked)) (:goal (and)))");
   expect_error_at(problem.diagnostics, "unknown predicate 'parked'", 2, 9);
 }
 
@@ -142,17 +144,19 @@ TEST(PddlErrors, DuplicateDefinitions) {
       "(define (domain d) (:requirements :typing)\n (:types a b a)\n (:predicates (p) (p ?x))\n"
       " (:action act :parameters (?x ?x) :effect (p))\n (:action act :effect (p)))");
   EXPECT_FALSE(result.domain);
-  expect_error_at(result.diagnostics, "duplicate type 'a'", 2, 14);
+  testing::expect_warning(result.diagnostics, "type 'a' is declared twice");  // same parent: harmless
   expect_error_at(result.diagnostics, "duplicate predicate 'p'", 3, 19);
   expect_error_at(result.diagnostics, "duplicate parameter '?x'", 4, 31);
   expect_error_at(result.diagnostics, "duplicate action 'act'", 5, 2);
 }
 
 TEST(PddlErrors, DuplicateObjectsAndConstants) {
-  const auto domain = parse_domain_text("(define (domain d) (:constants c c) (:predicates (p)))");
-  expect_error_at(domain.diagnostics, "duplicate constant 'c'", 1, 34);
-  const auto problem = parse_problem_text("(define (problem p) (:domain mini-logistics)\n (:objects t1 t2 t1 - truck))");
-  expect_error_at(problem.diagnostics, "duplicate object 't1'", 2, 18);
+  const auto domain = parse_domain_text("(define (domain d) (:types t) (:constants c c - t c) (:predicates (p)))");
+  testing::expect_warning(domain.diagnostics, "constant 'c' is declared twice");
+  expect_error_at(domain.diagnostics, "duplicate constant 'c'", 1, 51);
+  const auto problem =
+      parse_problem_text("(define (problem p) (:domain mini-logistics)\n (:objects t1 t2 - truck t1 - package))");
+  expect_error_at(problem.diagnostics, "duplicate object 't1' of type 'package'", 2, 26);
 }
 
 TEST(PddlErrors, TypeMismatchOfObject) {
@@ -161,7 +165,8 @@ TEST(PddlErrors, TypeMismatchOfObject) {
       " (:init (in t1 p1))\n (:goal (and)))");
   EXPECT_FALSE(result.problem);
   expect_error_at(result.diagnostics, "type mismatch: argument 1 of 'in' must be of type 'package'", 2, 13);
-  expect_error_at(result.diagnostics, "argument 2 of 'in' must be of type 'truck', but 'p1' is of type 'package'", 2, 16);
+  expect_error_at(result.diagnostics, "argument 2 of 'in' must be of type 'truck', but 'p1' is of type 'package'", 2,
+                  16);
 }
 
 TEST(PddlErrors, TypeMismatchOfConstantInDomain) {
@@ -183,15 +188,16 @@ TEST(PddlErrors, TypeMismatchOfVariable) {
 TEST(PddlErrors, SubtypesAreNotMismatches) {
   const auto result = parse_domain_text(
       "(define (domain d) (:requirements :typing) (:types ball - thing thing)\n (:predicates (held ?b - thing))\n"
-      " (:action a :parameters (?r - ball) :effect (held ?r))\n (:action b :parameters (?t - thing) :effect (held ?t)))");
+      " (:action a :parameters (?r - ball) :effect (held ?r))\n (:action b :parameters (?t - thing) :effect (held "
+      "?t)))");
   EXPECT_TRUE(result.domain) << result.diagnostics.format();
 }
 
 TEST(PddlErrors, ProblemForAnotherDomain) {
   const auto result = parse_problem_text("(define (problem p)\n  (:domain blocksworld)\n  (:goal (and)))");
   EXPECT_FALSE(result.problem);
-  expect_error_at(result.diagnostics, "the problem is for domain 'blocksworld', but the domain given is 'mini-logistics'",
-                  2, 12);
+  expect_error_at(result.diagnostics,
+                  "the problem is for domain 'blocksworld', but the domain given is 'mini-logistics'", 2, 12);
 }
 
 TEST(PddlErrors, DomainFileGivenAsProblem) {
@@ -212,8 +218,7 @@ TEST(PddlErrors, SeveralErrorsAtOnce) {
 }
 
 TEST(PddlErrors, RecoversAfterSyntaxErrorInSection) {
-  const auto result = parse_domain_text(
-      "(define (domain d) (:predicates (p) x)\n (:action a :effect (q)))");
+  const auto result = parse_domain_text("(define (domain d) (:predicates (p) x)\n (:action a :effect (q)))");
   EXPECT_EQ(result.diagnostics.error_count(), 2u) << result.diagnostics.format();
   expect_error_at(result.diagnostics, "expected '(' to start a predicate declaration", 1, 37);
   expect_error_at(result.diagnostics, "unknown predicate 'q'", 2, 21);
@@ -251,7 +256,8 @@ TEST(PddlErrors, DeepNestingIsAnErrorNotACrash) {
 }
 
 TEST(PddlErrors, FormatShowsLineAndCaret) {
-  const auto result = parse_domain_text("(define (domain d) (:requirements :strips) (:predicates (p))\n\t(:action a :effect (q)))");
+  const auto result =
+      parse_domain_text("(define (domain d) (:requirements :strips) (:predicates (p))\n\t(:action a :effect (q)))");
   ASSERT_EQ(result.diagnostics.all().size(), 1u) << result.diagnostics.format();
   EXPECT_EQ(result.diagnostics.all()[0].format(),
             "domain.pddl:2:21: error: unknown predicate 'q'\n"

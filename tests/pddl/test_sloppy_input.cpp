@@ -90,9 +90,9 @@ TEST(PddlSloppyInput, DerivedPredicateNotDeclared) {
 TEST(PddlSloppyInput, NegativeInitFactAndMissingDomainSection) {
   const Domain domain = load_domain_string(testing::kLogisticsDomain);
   Diagnostics diagnostics;
-  const auto problem = parse_problem(
-      "(define (problem p) (:objects t - truck) (:init (not (at t depot)) (at t depot)) (:goal (and)))", "p.pddl",
-      domain, diagnostics);
+  const auto problem =
+      parse_problem("(define (problem p) (:objects t - truck) (:init (not (at t depot)) (at t depot)) (:goal (and)))",
+                    "p.pddl", domain, diagnostics);
   ASSERT_TRUE(problem) << diagnostics.format();
   expect_warning(diagnostics, "negative fact in :init ignored");
   expect_warning(diagnostics, "no (:domain ...) section");
@@ -103,13 +103,50 @@ TEST(PddlSloppyInput, RequirementsMayBeDeclaredInTheProblem) {
   const Domain domain = load_domain_string(
       "(define (domain d) (:requirements :strips) (:predicates (p ?x)) (:action a :parameters (?x) :effect (p ?x)))");
   Diagnostics with, without;
-  ASSERT_TRUE(parse_problem("(define (problem q) (:domain d) (:requirements :negative-preconditions) (:objects o)"
-                            " (:goal (not (p o))))",
-                            "q.pddl", domain, with));
+  ASSERT_TRUE(
+      parse_problem("(define (problem q) (:domain d) (:requirements :negative-preconditions) (:objects o)"
+                    " (:goal (not (p o))))",
+                    "q.pddl", domain, with));
   EXPECT_TRUE(with.all().empty()) << with.format();
-  ASSERT_TRUE(parse_problem("(define (problem q) (:domain d) (:objects o) (:goal (not (p o))))", "q.pddl", domain,
-                            without));
+  ASSERT_TRUE(
+      parse_problem("(define (problem q) (:domain d) (:objects o) (:goal (not (p o))))", "q.pddl", domain, without));
   expect_warning(without, "uses 'not' but does not declare :negative-preconditions");
+}
+
+TEST(PddlSloppyInput, RepairedTokensGiveTheSameAstAsCleanText) {
+  const auto glued = parse_domain_text(
+      "(define (domain d) (:requirements :typing) (:types j l -thing)\n"
+      " (:predicates (a?x ?y -j) (b ?x))\n (:action m :parameters (?x?y -j) :effect (a?x ?y)))");
+  const auto clean = parse_domain_text(
+      "(define (domain d) (:requirements :typing) (:types j l - thing)\n"
+      " (:predicates (a ?x ?y - j) (b ?x))\n (:action m :parameters (?x ?y - j) :effect (a ?x ?y)))");
+  ASSERT_TRUE(glued.domain) << glued.diagnostics.format();
+  ASSERT_TRUE(clean.domain) << clean.diagnostics.format();
+  EXPECT_EQ(*glued.domain, *clean.domain);
+  // The clean text warns only that 'thing' is an undeclared parent; the glued one also for each repair.
+  EXPECT_EQ(glued.diagnostics.all().size(), clean.diagnostics.all().size() + 6) << glued.diagnostics.format();
+}
+
+TEST(PddlSloppyInput, NegativeNumbersAndInnerHyphensAreNotSplit) {
+  const Domain domain = load_domain_string(testing::kLogisticsDomain);
+  Diagnostics diagnostics;
+  EXPECT_FALSE(
+      parse_problem("(define (problem p) (:domain mini-logistics) (:objects a-b - location)\n"
+                    " (:init (= (distance a-b a-b) -3)) (:goal (and)))",
+                    "p.pddl", domain, diagnostics));
+  testing::expect_error_at(diagnostics, "action costs must not be negative", 2, 9);
+  EXPECT_EQ(diagnostics.all().size(), 1u) << diagnostics.format();
+}
+
+TEST(PddlSloppyInput, ManyRepairsAreCountedAfterTheFirstTwenty) {
+  std::string predicates;
+  for (int i = 0; i < 25; ++i) predicates += " (p" + std::to_string(i) + " ?x -object)";
+  const auto result =
+      parse_domain_text("(define (domain d) (:requirements :typing)\n (:predicates" + predicates + "))");
+  ASSERT_TRUE(result.domain) << result.diagnostics.format();
+  ASSERT_EQ(result.diagnostics.all().size(), 21u) << result.diagnostics.format();
+  EXPECT_NE(result.diagnostics.all().back().message.find("5 more repaired tokens"), std::string::npos);
+  EXPECT_EQ(result.diagnostics.all().back().location.line, 2u);
 }
 
 }  // namespace

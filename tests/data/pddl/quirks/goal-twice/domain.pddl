@@ -1,0 +1,3 @@
+(define (domain goal-twice)
+  (:requirements :strips)
+  (:predicates (a) (b)))

@@ -1,0 +1,4 @@
+(define (domain objects-other-type)
+  (:requirements :strips :typing)
+  (:types ball box)
+  (:predicates (held ?b - ball)))

@@ -1,0 +1,5 @@
+(define (domain objects-repeated)
+  (:requirements :strips :typing)
+  (:types ball)
+  (:predicates (held ?b - ball))
+  (:action grab :parameters (?b - ball) :effect (held ?b)))

@@ -1,0 +1,3 @@
+(define (domain first)
+  (:requirements :strips)
+  (:predicates (done)))

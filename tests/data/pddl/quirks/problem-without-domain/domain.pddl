@@ -1,0 +1,4 @@
+(define (domain lonely)
+  (:requirements :strips)
+  (:predicates (done))
+  (:action do :effect (done)))

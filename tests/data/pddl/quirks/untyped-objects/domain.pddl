@@ -1,0 +1,6 @@
+(define (domain untyped-objects)
+  (:requirements :strips :typing)
+  (:types tool)
+  (:predicates (has ?t - tool) (seen ?x - object))
+  (:action look :parameters (?x - object) :effect (seen ?x))
+  (:action take :parameters (?t - tool) :effect (has ?t)))
