@@ -3,6 +3,7 @@
 
 #include <limits>
 #include <optional>
+#include <string>
 #include <utility>
 
 namespace artiplan::pddl::detail {
@@ -24,9 +25,11 @@ class QuirkReporter {
  public:
   QuirkReporter(const std::shared_ptr<const SourceFile>& file, Diagnostics& diagnostics)
       : file_(file), diagnostics_(diagnostics) {}
-  void warn(std::uint32_t line, std::uint32_t column, std::string message) {
+  /// `message()` builds the text only for the warnings that are reported one by one.
+  template <typename MakeMessage>
+  void warn(std::uint32_t line, std::uint32_t column, MakeMessage message) {
     if (++count_ <= kLocated) {
-      diagnostics_.warning(Location{file_, line, column}, std::move(message));
+      diagnostics_.warning(Location{file_, line, column}, message());
     } else if (!first_unreported_.known()) {
       first_unreported_ = Location{file_, line, column};
     }
@@ -109,7 +112,7 @@ LexedText lex(const std::shared_ptr<const SourceFile>& file, Diagnostics& diagno
   QuirkReporter quirks(file, diagnostics);
   if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) {
     // Windows editors write it; columns count from after it, as an editor shows them.
-    quirks.warn(1, 1, "UTF-8 byte order mark at the start of the file ignored");
+    quirks.warn(1, 1, [] { return std::string("UTF-8 byte order mark at the start of the file ignored"); });
     i = line_start = 3;
   }
   bool reported_non_ascii = false;
@@ -168,9 +171,10 @@ LexedText lex(const std::shared_ptr<const SourceFile>& file, Diagnostics& diagno
       // `?j -joint`: a name never starts with '-', so this is the typed-list dash glued to its type.
       std::size_t end = i + 1;
       while (end < size && !ends_name(text[end]) && text[end] != '?') ++end;
-      quirks.warn(line, column,
-                  "'-' glued to the type name '" + std::string(text, i + 1, end - i - 1) + "'; read as '- " +
-                      std::string(text, i + 1, end - i - 1) + "'");
+      quirks.warn(line, column, [&] {
+        const std::string type(text, i + 1, end - i - 1);
+        return "'-' glued to the type name '" + type + "'; read as '- " + type + "'";
+      });
       token.kind = TokenKind::name;
       token.length = 1;
       ++i;
@@ -184,12 +188,12 @@ LexedText lex(const std::shared_ptr<const SourceFile>& file, Diagnostics& diagno
       }
       if (end < size && text[end] == '?') {
         // `(aircraft?a)`: '?' cannot occur inside a name; it starts the next variable.
-        std::size_t run_end = end + 1;
-        while (run_end < size && !ends_name(text[run_end])) ++run_end;
-        const std::string run(text, i, run_end - i);
-        quirks.warn(line, static_cast<std::uint32_t>(end - line_start + 1),
-                    "'?' inside the name '" + run + "'; read as '" + std::string(text, i, end - i) +
-                        "' followed by a variable");
+        quirks.warn(line, static_cast<std::uint32_t>(end - line_start + 1), [&] {
+          std::size_t run_end = end + 1;
+          while (run_end < size && !ends_name(text[run_end])) ++run_end;
+          return "'?' inside the name '" + std::string(text, i, run_end - i) + "'; read as '" +
+                 std::string(text, i, end - i) + "' followed by a variable";
+        });
       }
       if (non_ascii && !reported_non_ascii) {
         reported_non_ascii = true;
