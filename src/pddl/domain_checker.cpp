@@ -6,6 +6,7 @@
 
 #include "checker.hpp"
 #include "formula_checker.hpp"
+#include "predicate_types.hpp"
 #include "requirements.hpp"
 #include "symbols.hpp"
 
@@ -240,6 +241,7 @@ void declare_total_cost_if_used(Domain& domain, Diagnostics& diagnostics) {
 void check_domain(Domain& domain, Diagnostics& diagnostics) {
   check_requirement_names(domain.requirements, diagnostics);
   merge_repeated_types(domain, diagnostics);
+  rewrite_predicate_types(domain, diagnostics);  // before undeclared types get declared under object
   declare_missing_types(domain, diagnostics);
   merge_repeated_predicates(domain, diagnostics);
   declare_missing_derived(domain, diagnostics);

@@ -1,6 +1,7 @@
 // Sloppy but unambiguous input, as real IPC files have it: accepted with a warning.
 #include <gtest/gtest.h>
 
+#include "artiplan/pddl/writer.hpp"
 #include "pddl_test_helpers.hpp"
 
 namespace artiplan::pddl {
@@ -125,6 +126,21 @@ TEST(PddlSloppyInput, RepairedTokensGiveTheSameAstAsCleanText) {
   EXPECT_EQ(*glued.domain, *clean.domain);
   // The clean text warns only that 'thing' is an undeclared parent; the glued one also for each repair.
   EXPECT_EQ(glued.diagnostics.all().size(), clean.diagnostics.all().size() + 6) << glued.diagnostics.format();
+}
+
+TEST(PddlSloppyInput, TypeWithSeveralParentsKeepsThemAllAndRoundTrips) {
+  const auto result = parse_domain_text(
+      "(define (domain d) (:requirements :typing) (:types place surface - object area - place area - surface)\n"
+      " (:predicates (visited ?p - place) (covered ?s - surface))\n"
+      " (:action cover :parameters (?s - surface) :precondition (visited ?s) :effect (covered ?s)))");
+  ASSERT_TRUE(result.domain) << result.diagnostics.format();
+  expect_warning(result.diagnostics, "type 'area' is declared again, under 'surface'");
+  ASSERT_EQ(result.domain->types.size(), 3u);
+  EXPECT_EQ(result.domain->types[2].parents, (std::vector<std::string>{"place", "surface"}));
+  // (visited ?s) with ?s a surface is fine: area is below both place and surface.
+  const auto again = parse_domain_text(write_domain(*result.domain));
+  ASSERT_TRUE(again.domain) << again.diagnostics.format();
+  EXPECT_EQ(*again.domain, *result.domain);
 }
 
 TEST(PddlSloppyInput, NegativeNumbersAndInnerHyphensAreNotSplit) {
