@@ -40,10 +40,12 @@ void append_configuration(std::ostringstream& out, const char* label, const std:
 
 ProblemSpec generate_spec(const GeneratorOptions& options) {
   const int per_turn = steps_per_turn(options.granularity_deg);
-  const std::size_t limit = options.model == Model::basic ? max_basic_joints : max_conditional_joints;
+  const std::string model_name = options.variant ? to_string(*options.variant) : to_string(options.model);
+  const std::size_t limit =
+      options.model == Model::basic && !options.variant ? max_basic_joints : max_conditional_joints;
   if (options.joints < 1 || options.joints > limit)
     throw std::invalid_argument(std::string("--joints must be between 1 and ") + std::to_string(limit) + " for the " +
-                                to_string(options.model) + " model, got " + std::to_string(options.joints));
+                                model_name + " model, got " + std::to_string(options.joints));
   if (!(options.sigma_deg > 0) || !std::isfinite(options.sigma_deg))
     throw std::invalid_argument("the normal distribution's sigma must be a positive number of degrees");
 
@@ -56,8 +58,8 @@ ProblemSpec generate_spec(const GeneratorOptions& options) {
   spec.goal_steps = draw_configuration(options, per_turn, random);
 
   std::ostringstream name;
-  name << "articulated-" << to_string(options.model) << '-' << options.joints << "j-" << options.granularity_deg
-       << "deg-s" << options.seed;
+  name << "articulated-" << model_name << '-' << options.joints << "j-" << options.granularity_deg << "deg-s"
+       << options.seed;
   spec.name = name.str();
 
   std::vector<double> initial_deg(spec.joints), goal_deg(spec.joints);
@@ -69,22 +71,27 @@ ProblemSpec generate_spec(const GeneratorOptions& options) {
 
   const bool normal = options.distribution == Distribution::normal;
   std::ostringstream header;
-  header << "Articulated object, " << to_string(options.model) << " model: " << options.joints << " joints at "
+  header << "Articulated object, " << model_name << " model: " << options.joints << " joints at "
          << options.granularity_deg << " deg (" << per_turn << " orientations).\n";
-  header << "plan-solve generate --model " << to_string(options.model) << " --joints " << options.joints
-         << " --granularity " << options.granularity_deg << " --seed " << options.seed << " --init "
+  header << "plan-solve generate --model " << model_name << " --joints " << options.joints << " --granularity "
+         << options.granularity_deg << " --seed " << options.seed << " --init "
          << (options.initial == InitialShape::straight ? "straight" : "random") << " --distribution "
          << (normal ? "normal" : "uniform");
   if (normal) header << " --sigma " << options.sigma_deg;
   header << '\n';
   append_configuration(header, "initial orientations", spec.initial_steps, options.granularity_deg);
   append_configuration(header, "goal orientations", spec.goal_steps, options.granularity_deg);
-  header << "optimal plan length: " << optimum << '\n';
+  // Rotating either side of a joint can turn two joints' relative angles in one step: the downstream-only
+  // optimum is then an upper bound.
+  header << (options.variant ? "plan length with downstream rotations only (an upper bound on the optimum): "
+                             : "optimal plan length: ")
+         << optimum << '\n';
   spec.header_comment = header.str();
   return spec;
 }
 
 std::string generate_problem(const GeneratorOptions& options) {
+  if (options.variant) return encode_problem(*options.variant, generate_spec(options));
   return encode_problem(options.model, generate_spec(options));
 }
 

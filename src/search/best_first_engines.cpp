@@ -1,11 +1,11 @@
-// The engines built on the best-first loop: gbfs (eager, lazy), A* and weighted A*, BFWS, the goal agenda.
+// The engines built on the best-first loop: gbfs (eager, lazy), A* and weighted A*, BFWS (the goal agenda is in
+// goal_agenda.cpp).
 
 #include <memory>
 
 #include "search/best_first.hpp"
 #include "search/engines.hpp"
 #include "search/evaluators.hpp"
-#include "search/goal_agenda.hpp"
 
 namespace artiplan::search::detail {
 
@@ -65,15 +65,6 @@ Outcome run_bfws(const EngineInput& in) {
   BestFirstConfig config;
   config.goal_test_at_generation = true;
   config.name = "bfws";
-  BestFirstSearch search(in.task, in.generator, in.options, in.guard, evaluator, config);
-  return search.run();
-}
-
-Outcome run_agenda(const EngineInput& in) {
-  AgendaEvaluator evaluator(in.task, goal_agenda(in.task), 1);
-  BestFirstConfig config;
-  config.goal_test_at_generation = true;
-  config.name = "agenda";
   BestFirstSearch search(in.task, in.generator, in.options, in.guard, evaluator, config);
   return search.run();
 }

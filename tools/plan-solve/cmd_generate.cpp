@@ -24,12 +24,14 @@ struct GenerateOptions {
 
 Command generate_command() {
   return {
-      "generate", "Write a random articulated-object problem (basic or conditional model)",
+      "generate", "Write a random articulated-object problem (basic, conditional, authors or two-sided model)",
       [](CLI::App& app) -> Runner {
         auto options = std::make_shared<GenerateOptions>();
-        app.add_option("--model", options->model, "PDDL model: basic (relative angles) or conditional (absolute)")
+        app.add_option("--model", options->model,
+                       "PDDL model: basic (relative angles), conditional (absolute), authors (the seed authors' "
+                       "conditional encoding) or two-sided (either side of a joint turns)")
             ->required()
-            ->check(CLI::IsMember({"basic", "conditional"}));
+            ->check(CLI::IsMember({"basic", "conditional", "authors", "two-sided"}));
         app.add_option("--joints", options->joints, "number of joints (= links)")->required();
         app.add_option("--granularity", options->granularity, "rotation step in degrees, a divisor of 360")->required();
         app.add_option("--seed", options->seed, "seed of the random generator")->required();
@@ -45,6 +47,7 @@ Command generate_command() {
         return [options]() -> int {
           articulated::GeneratorOptions generator;
           generator.model = options->model == "basic" ? articulated::Model::basic : articulated::Model::conditional;
+          generator.variant = articulated::variant_named(options->model);
           generator.joints = options->joints;
           generator.granularity_deg = options->granularity;
           generator.seed = options->seed;

@@ -3,10 +3,12 @@
 // (Added by the articulated module.)
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "artiplan/articulated/encoding.hpp"
+#include "artiplan/articulated/variants.hpp"
 
 namespace artiplan::articulated {
 
@@ -23,13 +25,15 @@ struct GeneratorOptions {
   /// Standard deviation of the normal distribution of each link's orientation, degrees (centred on 0, the
   /// hidden link's direction, and wrapped round the circle).
   double sigma_deg = 90;
+  /// Set: write the problem in this encoding of the conditional model (variants.hpp) instead of `model`'s.
+  std::optional<Variant> variant = std::nullopt;
 };
 
 /// The problem spec: orientations drawn per link, name and header comment (parameters and optimal length) filled.
 /// Throws std::invalid_argument for options out of range.
 ProblemSpec generate_spec(const GeneratorOptions& options);
 
-/// The PDDL text of the generated problem.
+/// The PDDL text of the generated problem (in the variant's encoding when options.variant is set).
 std::string generate_problem(const GeneratorOptions& options);
 
 /// A small, fast generator with the same output everywhere (std:: distributions differ between standard
