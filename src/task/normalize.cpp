@@ -255,8 +255,8 @@ class Normalizer {
     predicate_index_.emplace("=", task_.equality);
     for (const pddl::PredicateDeclaration& p : domain_.predicates) {
       if (predicate_index_.count(p.name)) fail(p.location, "predicate '" + p.name + "' is declared twice");
-      predicate_index_.emplace(p.name,
-                               add_predicate(p.name, static_cast<std::uint32_t>(p.parameters.size()), PredicateKind::fixed));
+      predicate_index_.emplace(
+          p.name, add_predicate(p.name, static_cast<std::uint32_t>(p.parameters.size()), PredicateKind::fixed));
     }
     for (const pddl::DerivedPredicate& d : domain_.derived_predicates) {
       auto it = predicate_index_.find(d.predicate);
@@ -328,8 +328,7 @@ class Normalizer {
     const pddl::Metric& m = *problem_.metric;
     const bool total_cost = m.expression.kind == pddl::NumericExpression::Kind::function &&
                             m.expression.function.predicate == "total-cost" && m.expression.function.arguments.empty();
-    if (!m.minimize || !total_cost)
-      unsupported(m.location, "only the metric (minimize (total-cost)) is supported");
+    if (!m.minimize || !total_cost) unsupported(m.location, "only the metric (minimize (total-cost)) is supported");
     task_.use_costs = true;
   }
 
@@ -468,6 +467,8 @@ class Normalizer {
             if (parts[i].size() > parts[largest].size()) largest = i;
           parts[largest] = {Conjunction{compile(parts[largest], f.children[largest], scope)}};
         }
+        if (std::all_of(parts.begin(), parts.end(), [](const auto& p) { return p.size() == 1; }))
+          return merge_all(parts);
         std::vector<Conjunction> out{Conjunction{}};
         for (const std::vector<Conjunction>& part : parts) {
           std::vector<Conjunction> next;
@@ -485,6 +486,27 @@ class Normalizer {
     return {};
   }
 
+  /// The conjunction of parts that are single conjunctions, in one pass (a goal of 10 000 atoms is one): the same
+  /// literals in the same order as merging them one by one, duplicates found by hashing instead of scanning.
+  static std::vector<Conjunction> merge_all(const std::vector<std::vector<Conjunction>>& parts) {
+    Conjunction merged;
+    std::unordered_map<std::vector<std::uint32_t>, bool, GroundAtomHash> seen;
+    std::vector<std::uint32_t> key;
+    for (const std::vector<Conjunction>& part : parts) {
+      for (const LiftedLiteral& l : part.front()) {
+        key.assign(1, l.atom.predicate);
+        for (Term t : l.atom.args) key.push_back(static_cast<std::uint32_t>(t));
+        const auto [it, inserted] = seen.emplace(key, l.positive);
+        if (!inserted) {
+          if (it->second != l.positive) return {};  // p and not p
+          continue;
+        }
+        merged.push_back(l);
+      }
+    }
+    return {std::move(merged)};
+  }
+
   /// Compiles the disjunction of `conjunctions` (the DNF of `origin`) into a new derived predicate over
   /// the variables that are free in it; returns the literal that replaces it.
   LiftedLiteral compile(const std::vector<Conjunction>& conjunctions, const Formula& origin, const Scope& scope) {
@@ -496,8 +518,8 @@ class Normalizer {
       if (v < origin.vars_begin || v >= origin.vars_end) free.push_back(v);
     std::string name = "or-";
     name += std::to_string(++task_.compiled_disjunctions);
-    const PredicateId head = add_predicate(std::move(name),
-                                           static_cast<std::uint32_t>(free.size()), PredicateKind::derived);
+    const PredicateId head =
+        add_predicate(std::move(name), static_cast<std::uint32_t>(free.size()), PredicateKind::derived);
     for (const Conjunction& c : conjunctions) add_axiom(head, free, c, scope, pddl::Location{});
     LiftedLiteral literal{LiftedAtom{head, {}}, true};
     for (std::uint32_t v : free) literal.atom.args.push_back(static_cast<Term>(v));
@@ -653,7 +675,8 @@ class Normalizer {
       for (const LiftedEffect& e : effects) {
         LiftedEffect copy;
         for (std::uint32_t v : e.variables) copy.variables.push_back(r.add(v, scope));
-        for (const LiftedLiteral& l : e.condition) copy.condition.push_back(LiftedLiteral{r.atom(l.atom, scope), l.positive});
+        for (const LiftedLiteral& l : e.condition)
+          copy.condition.push_back(LiftedLiteral{r.atom(l.atom, scope), l.positive});
         for (const LiftedAtom& a : e.add) copy.add.push_back(r.atom(a, scope));
         for (const LiftedAtom& a : e.del) copy.del.push_back(r.atom(a, scope));
         out.effects.push_back(std::move(copy));
