@@ -268,8 +268,12 @@ std::vector<std::vector<Condition>> non_disturbing_agenda(const CompiledTask& ta
 }
 
 std::vector<std::vector<Condition>> goal_agenda(const CompiledTask& task, std::uint64_t work_budget) {
-  std::vector<std::vector<Condition>> reasonable = reasonable_agenda(task, work_budget);
   std::vector<std::vector<Condition>> non_disturbing = non_disturbing_agenda(task, work_budget);
+  // One goal per stage cannot be split further: the (costlier) reasonable orderings are not needed.
+  std::size_t equalities = 0;
+  for (const Condition& c : task.goal) equalities += c.equal ? 1 : 0;
+  if (non_disturbing.size() >= equalities) return non_disturbing;
+  std::vector<std::vector<Condition>> reasonable = reasonable_agenda(task, work_budget);
   return non_disturbing.size() > reasonable.size() ? non_disturbing : reasonable;
 }
 

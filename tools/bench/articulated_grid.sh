@@ -6,11 +6,14 @@
 #
 #   tools/bench/articulated_grid.sh BUILD_DIR MODEL "JOINTS..." "GRANULARITIES..." SEEDS TIME_LIMIT [ENGINE] [INIT]
 #   e.g. tools/bench/articulated_grid.sh build conditional "5 10 15 20" "90 60 30" 3 30
+#   MODEL: basic, conditional, authors or two-sided (for the last two, `optimum` is the downstream-only optimum,
+#   an upper bound on theirs)
 set -euo pipefail
 build=$1 model=$2 sizes=$3 grans=$4 seeds=$5 limit=$6 engine=${7:-auto} init=${8:-straight}
 here=$(cd "$(dirname "$0")/../.." && pwd)
 ps=$build/tools/plan-solve
 domain=$here/domains/articulated/$model-domain.pddl
+[ "$model" = authors ] && domain=$here/domains/articulated/authors-conditional-domain.pddl
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 for g in $grans; do
@@ -18,7 +21,8 @@ for g in $grans; do
     for s in $(seq 1 "$seeds"); do
       p=$work/p.pddl
       "$ps" generate --model "$model" --joints "$j" --granularity "$g" --seed "$s" --init "$init" -o "$p"
-      optimum=$(sed -n 's/^; optimal plan length: \([0-9]*\).*/\1/p' "$p")
+      # the closed-form optimum; for authors/two-sided, the downstream-only optimum (an upper bound on theirs)
+      optimum=$(sed -n 's/^; \(optimal plan length\|plan length with downstream rotations only[^:]*\): \([0-9]*\).*/\2/p' "$p")
       start=$(date +%s.%N)
       rc=0
       "$ps" solve --json --engine "$engine" --time-limit "$limit" "$domain" "$p" > "$work/out.json" || rc=$?
