@@ -102,5 +102,28 @@ TEST(Engines, EveryEnginesPlansAreValidOnASmallGrid) {
   }
 }
 
+// The goal agenda searches each stage breadth-first over the operators relevant to it, so on the conditional model
+// (stages base to tip, each stage one joint) every stage's sub-plan is optimal and so is the whole plan.
+TEST(Agenda, PlansReachTheClosedFormOptimum) {
+  for (std::uint64_t seed : {1, 2, 3, 4}) {
+    for (InitialShape shape : {InitialShape::straight, InitialShape::random}) {
+      GeneratorOptions options;
+      options.model = Model::conditional;
+      options.joints = 12;
+      options.granularity_deg = 30;
+      options.seed = seed;
+      options.initial = shape;
+      const pddl::Problem problem = testing::parse(Model::conditional, generate_problem(options));
+      const DecodedProblem decoded = decode_problem(testing::domain(Model::conditional), problem);
+      const Solved solved = solve(task::ground(testing::domain(Model::conditional), problem), "agenda");
+      ASSERT_EQ(solved.result.status, search::Status::solved) << solved.result.message;
+      EXPECT_TRUE(plan::validate(testing::domain(Model::conditional), problem, solved.plan).valid);
+      expect_reaches_goal(decoded, solved.calls);
+      EXPECT_EQ(solved.result.plan.size(), optimal_plan_length(decoded.initial_absolute, decoded.goal_absolute, 30))
+          << "seed " << seed;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace artiplan::articulated

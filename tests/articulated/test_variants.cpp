@@ -232,6 +232,37 @@ TEST(Variants, ReadingRejectsWhatIsNotARotation) {
                std::invalid_argument);  // j3 has no orientation
 }
 
+// In the authors' encoding the goal agenda finds the base-to-tip order from the operators' effects (no upstream
+// rotation leaves the other goals alone), so its plans are never longer than the downstream-only optimum.
+TEST(Variants, AgendaFollowsTheChainInTheAuthorsEncoding) {
+  for (std::uint64_t seed : {1, 2, 3}) {
+    GeneratorOptions options;
+    options.variant = Variant::authors;
+    options.joints = 10;
+    options.granularity_deg = 45;
+    options.seed = seed;
+    options.initial = InitialShape::random;
+    const ProblemSpec spec = generate_spec(options);
+    const pddl::Problem problem =
+        pddl::load_problem_string(encode_problem(Variant::authors, spec), domain(Variant::authors), "<generated>");
+    const task::Task task = task::ground(domain(Variant::authors), problem);
+    search::SearchOptions search_options;
+    search_options.engine = "agenda";
+    search_options.limits.time_seconds = 20;
+    const search::SearchResult result = search::solve(task, search_options);
+    ASSERT_EQ(result.status, search::Status::solved) << result.message;
+    plan::Plan plan;
+    for (task::OperatorId op : result.plan) {
+      const task::OperatorView view = task.op(op);
+      plan.push_back(plan::PlanStep{std::string(view.name), {view.arguments.begin(), view.arguments.end()}, {}});
+    }
+    EXPECT_TRUE(plan::validate(domain(Variant::authors), problem, plan).valid);
+    const std::size_t downstream_only =
+        optimal_plan_length(testing::degrees(spec.initial_steps, 45), testing::degrees(spec.goal_steps, 45), 45);
+    EXPECT_LE(result.plan.size(), downstream_only) << "seed " << seed;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Encodings, VariantTest, ::testing::Values(Variant::authors, Variant::two_sided),
                          [](const auto& info) {
                            return std::string(info.param == Variant::authors ? "Authors" : "TwoSided");
