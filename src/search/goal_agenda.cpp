@@ -431,8 +431,10 @@ Outcome best_first_agenda(const EngineInput& in, std::vector<std::vector<Conditi
 
 // A task whose whole state space is at most this many states is searched breadth-first in one go: optimal.
 constexpr double small_state_space = 1 << 17;
-// Memory for the states of one stage's breadth-first search before it gives up (then: best-first).
-constexpr std::size_t stage_memory_bytes = std::size_t{64} << 20;
+// States of one stage's breadth-first search before it gives up (then: best-first over the agenda), and the
+// memory they may take: a stage that needs more is not "cheap", and the best-first search should get the time.
+constexpr std::size_t stage_memory_bytes = std::size_t{16} << 20;
+constexpr std::size_t max_stage_states = 100'000;
 
 }  // namespace
 
@@ -460,9 +462,9 @@ Outcome run_agenda(const EngineInput& in) {
   StageSearch search(t, in.generator, in.options, in.guard);
   Relevance relevance(t, moved);
   const std::size_t max_states =
-      whole
-          ? static_cast<std::size_t>(small_state_space) + 1
-          : std::clamp<std::size_t>(stage_memory_bytes / std::max<std::size_t>(1, search.state_bytes()), 1000, 1 << 20);
+      whole ? static_cast<std::size_t>(small_state_space) + 1
+            : std::clamp<std::size_t>(stage_memory_bytes / std::max<std::size_t>(1, search.state_bytes()), 1000,
+                                      max_stage_states);
   std::vector<Word> current(t.layout.words());
   Transition(t).initial_state(current.data());
   Outcome total;
