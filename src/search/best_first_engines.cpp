@@ -28,11 +28,6 @@ Outcome no_heuristic(const std::string& name) {
 
 }  // namespace
 
-std::string default_heuristic(const std::string& engine) {
-  if (engine == "astar") return "lmcut";
-  return "ff";
-}
-
 Outcome run_gbfs(const EngineInput& in, bool lazy) {
   const std::string name = in.options.heuristic.empty() ? "ff" : in.options.heuristic;
   auto heuristic = heuristic_for(in, name);
@@ -70,7 +65,7 @@ Outcome run_bfws(const EngineInput& in) {
 }
 
 Outcome run_agenda(const EngineInput& in) {
-  AgendaEvaluator evaluator(in.task, goal_agenda(in.task), 1);
+  AgendaEvaluator evaluator(in.task, in.context.goal_agenda(), 1);
   BestFirstConfig config;
   config.goal_test_at_generation = true;
   config.name = "agenda";

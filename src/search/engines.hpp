@@ -6,6 +6,7 @@
 
 #include "artiplan/search/search.hpp"
 #include "search/engine_base.hpp"
+#include "search/search_context.hpp"
 
 namespace artiplan::search::detail {
 
@@ -15,6 +16,7 @@ struct EngineInput {
   const SuccessorGenerator& generator;
   const SearchOptions& options;
   LimitGuard& guard;
+  SearchContext& context;  ///< shared by every engine and stage of this solve() call
 };
 
 Outcome run_bfs(const EngineInput& in);
@@ -26,11 +28,11 @@ Outcome run_gbfs(const EngineInput& in, bool lazy);
 /// A* (weight 1) or weighted A*, optionally bounded (states with g >= bound are pruned).
 Outcome run_astar(const EngineInput& in, double weight, const std::string& heuristic,
                   std::int64_t cost_bound = std::numeric_limits<std::int64_t>::max());
+/// LAMA's first iteration: lazy greedy search alternating hFF and landmark-count queues (see lama.hpp).
+Outcome run_lama(const EngineInput& in);
 Outcome run_auto(const EngineInput& in);
-/// Keeps improving a first plan (bounded weighted A* with falling weights) until the limit or optimality.
+/// Keeps improving a first plan until the limit or optimality: LAMA's restarts (lazy weighted A* over hFF and
+/// landmark count with weights 5, 3, 2, 1, each bounded by the best cost so far), then A* with LM-cut.
 Outcome run_anytime(const EngineInput& in, Outcome first);
-
-/// The heuristic name an engine uses when options.heuristic is empty.
-std::string default_heuristic(const std::string& engine);
 
 }  // namespace artiplan::search::detail

@@ -21,7 +21,7 @@ Outcome run_slice(const EngineInput& in, double seconds, Run run) {
     return none;
   }
   LimitGuard guard(options.limits, in.options.observer, in.guard.statistics());
-  const EngineInput slice{in.task, in.generator, options, guard};
+  const EngineInput slice{in.task, in.generator, options, guard, in.context};
   return run(slice);
 }
 
@@ -58,31 +58,6 @@ Outcome run_auto(const EngineInput& in) {
   o.engine = "lazy-gbfs";
   if (o.status == Status::time_limit && in.guard.remaining() > 0) o.status = Status::time_limit;
   return o;
-}
-
-Outcome run_anytime(const EngineInput& in, Outcome first) {
-  Outcome best = std::move(first);
-  Observer* observer = in.options.observer;
-  if (observer != nullptr) observer->on_plan(best.plan, best.cost);
-  // Restarts with falling weights, each bounded by the best cost so far (as LAMA does); the last one is A*
-  // with an admissible heuristic, whose exhaustion proves the best plan optimal.
-  const std::vector<double> weights{5.0, 3.0, 2.0, 1.5, 1.0};
-  for (double w : weights) {
-    if (in.guard.remaining() <= 0) break;
-    const std::string heuristic = w > 1.0 ? "ff" : "lmcut";
-    Outcome next = run_astar(in, w, heuristic, best.cost);
-    if (next.status == Status::solved && next.cost < best.cost) {
-      next.engine = best.engine;
-      best = std::move(next);
-      if (observer != nullptr) observer->on_plan(best.plan, best.cost);
-    } else if (next.status == Status::time_limit || next.status == Status::memory_limit) {
-      break;
-    } else if (w == 1.0 && next.status == Status::unsolvable) {
-      in.guard.message("anytime: no plan cheaper than " + std::to_string(best.cost) + " exists (proven optimal)");
-    }
-  }
-  best.status = Status::solved;
-  return best;
 }
 
 }  // namespace artiplan::search::detail

@@ -47,6 +47,10 @@ const std::vector<EngineSpec>& engine_table() {
       {{"auto", "the default: a portfolio (goal agenda, BFWS, lazy greedy hFF) tuned on the bundled benchmarks", true,
         true, true, false},
        [](const EngineInput& in) { return detail::run_auto(in); }},
+      {{"lama", "LAMA's search: lazy greedy best-first alternating hFF and landmark-count queues with preferred "
+                "operators and boosting; with --anytime, restarts weighted A* (5, 3, 2, 1) as LAMA does",
+        true, true, true, false},
+       [](const EngineInput& in) { return detail::run_lama(in); }},
       {{"bfs", "breadth-first search: optimal in plan length (ignores action costs)", true, true, false, true},
        [](const EngineInput& in) { return detail::run_bfs(in); }},
       {{"iw", "iterated width IW(1)..IW(k), k = --width; incomplete", true, true, false, false},
@@ -129,7 +133,8 @@ SearchResult run_engine(const task::Task& task, const SearchOptions& options, co
   try {
     const detail::CompiledTask compiled(task);
     const detail::SuccessorGenerator generator(compiled);
-    const EngineInput input{compiled, generator, options, guard};
+    detail::SearchContext context(compiled, generator);
+    const EngineInput input{compiled, generator, options, guard, context};
     // Building the compiled task and the generator of a task with millions of conditional effects takes a
     // while: an engine is not started when that has used up the time.
     Outcome outcome;

@@ -1,0 +1,177 @@
+#include "search/lama.hpp"
+
+#include <cmath>
+
+namespace artiplan::search::detail {
+
+LamaSearch::LamaSearch(const CompiledTask& task, const SuccessorGenerator& generator, const SearchOptions& options,
+                       LimitGuard& guard, Heuristic& ff, landmarks::LandmarkCount* landmarks, LamaConfig config)
+    : SearchBase(task, generator, options, guard),
+      ff_(ff),
+      lm_(landmarks),
+      config_(config),
+      lm_words_(landmarks != nullptr ? landmarks->words() : 0),
+      num_queues_(landmarks != nullptr ? 4 : 2),
+      scratch_accepted_(lm_words_),
+      preferred_mask_(task.operators.size(), 0) {}
+
+std::size_t LamaSearch::memory_bytes() const {
+  std::size_t entries = 0;
+  for (const Queue& q : queues_) entries += q.size();
+  return base_memory_bytes() + entries * sizeof(Entry) * 2 + accepted_.capacity() * 8 + closed_.capacity();
+}
+
+std::int64_t LamaSearch::key(std::int64_t g, std::int64_t h) const {
+  if (config_.weight == 0) return h;
+  return g + static_cast<std::int64_t>(std::llround(config_.weight * static_cast<double>(h)));
+}
+
+void LamaSearch::grow_accepted() {
+  const std::size_t needed = static_cast<std::size_t>(registry_.size()) * lm_words_;
+  if (accepted_.size() < needed) accepted_.resize(std::max(needed, accepted_.size() * 2), 0);
+}
+
+bool LamaSearch::pop(Entry& entry) {
+  // The non-empty list with the lowest priority; each pop costs its list one unit (Fast Downward's alternation).
+  std::size_t best = num_queues_;
+  for (std::size_t q = 0; q < num_queues_; ++q)
+    if (!queues_[q].empty() && (best == num_queues_ || priority_[q] < priority_[best])) best = q;
+  if (best == num_queues_) return false;
+  ++priority_[best];
+  entry = queues_[best].top();
+  queues_[best].pop();
+  return true;
+}
+
+bool LamaSearch::evaluate(StateId state) {
+  ++stats_.evaluated;
+  const Word* s = registry_.get(state);
+  collect_true_facts(s);
+  h_ff_ = ff_.evaluate(true_facts_);
+  if (ff_.interrupted() || h_ff_ == Heuristic::dead_end) return false;
+  if (lm_ != nullptr) {
+    h_lm_ = lm_->evaluate(s, accepted(state));
+    if (h_lm_ == Heuristic::dead_end) return false;
+  }
+  return true;
+}
+
+void LamaSearch::expand(StateId state) {
+  ++stats_.expanded;
+  bool progress = false;
+  if (h_ff_ < best_ff_) {
+    progress = best_ff_ != std::numeric_limits<std::int64_t>::max();
+    best_ff_ = h_ff_;
+  }
+  if (lm_ != nullptr && h_lm_ < best_lm_) {
+    progress = progress || best_lm_ != std::numeric_limits<std::int64_t>::max();
+    best_lm_ = h_lm_;
+  }
+  if (progress && config_.preferred_operators)
+    for (std::size_t q = 1; q < num_queues_; q += 2) priority_[q] -= config_.boost;
+  const Word* s = registry_.get(state);
+  generator_.applicable(s, applicable_);
+  preferred_.clear();
+  if (config_.preferred_operators) {
+    for (std::uint32_t op : ff_.preferred_operators()) preferred_.push_back(op);
+    if (lm_ != nullptr) {
+      lm_->preferred(s, applicable_, lm_preferred_);
+      preferred_.insert(preferred_.end(), lm_preferred_.begin(), lm_preferred_.end());
+    }
+    for (std::uint32_t op : preferred_) preferred_mask_[op] = 1;
+  }
+  const std::int64_t g = g_[state];
+  for (std::uint32_t op : applicable_) {
+    const std::int64_t next_g = g + op_cost(op);
+    const bool preferred = preferred_mask_[op] != 0;
+    const std::uint64_t seq = sequence_++;
+    queues_[0].push({key(next_g, h_ff_), seq, state, op});
+    if (preferred) queues_[1].push({key(next_g, h_ff_), seq, state, op});
+    if (lm_ != nullptr) {
+      queues_[2].push({key(next_g, h_lm_), seq, state, op});
+      if (preferred) queues_[3].push({key(next_g, h_lm_), seq, state, op});
+    }
+  }
+  for (std::uint32_t op : preferred_) preferred_mask_[op] = 0;
+}
+
+Outcome LamaSearch::run() {
+  Outcome outcome;
+  transition_.initial_state(scratch_.data());
+  const StateId root = add_root(scratch_.data());
+  if (root == no_state) {
+    outcome.message = "the pruner rejects the initial state";
+    return outcome;
+  }
+  grow_accepted();
+  if (lm_ != nullptr) lm_->initial(registry_.get(root), accepted(root));
+  closed_.assign(1, 1);
+  if (task_.is_goal(registry_.get(root))) {
+    outcome.status = Status::solved;
+    return outcome;
+  }
+  if (!evaluate(root)) {
+    if (guard_.expired()) {
+      outcome.status = Status::time_limit;
+      return outcome;
+    }
+    outcome.message = "the initial state is a dead end: no plan exists";
+    return outcome;
+  }
+  expand(root);
+  while (true) {
+    if (auto limit = guard_.check([this] { return memory_bytes(); })) {
+      outcome.status = *limit;
+      return outcome;
+    }
+    Entry entry{};
+    if (!pop(entry)) break;
+    const std::int64_t g = g_[entry.parent] + op_cost(entry.op);
+    if (g >= config_.cost_bound) {
+      ++bound_pruned_;
+      continue;
+    }
+    bool is_new = false;
+    const StateId state = generate(entry.parent, entry.op, is_new);
+    if (state == no_state) continue;
+    if (is_new) {
+      grow_accepted();
+      if (lm_ != nullptr) lm_->progress(accepted(entry.parent), registry_.get(state), accepted(state));
+    } else {
+      // Another path: a landmark counts as accepted only if it is on every path found so far.
+      if (lm_ != nullptr) {
+        lm_->progress(accepted(entry.parent), registry_.get(state), scratch_accepted_.data());
+        std::uint64_t* mine = accepted(state);
+        for (std::uint32_t w = 0; w < lm_words_; ++w) mine[w] &= scratch_accepted_[w];
+      }
+      if (!config_.reopen || g >= g_[state]) continue;
+    }
+    set_node(state, entry.parent, entry.op, g);
+    if (closed_.size() < registry_.size()) closed_.resize(registry_.size(), 0);
+    closed_[state] = 1;
+    if (task_.is_goal(registry_.get(state))) {
+      outcome.status = Status::solved;
+      outcome.plan = extract_plan(state);
+      outcome.cost = plan_cost(outcome.plan);
+      return outcome;
+    }
+    if (!evaluate(state)) {
+      if (guard_.expired()) {
+        outcome.status = Status::time_limit;
+        return outcome;
+      }
+      continue;
+    }
+    expand(state);
+  }
+  outcome.status = Status::unsolvable;
+  if (bound_pruned_ > 0) {
+    outcome.complete = false;
+    outcome.message = "no plan cheaper than the bound";
+  } else {
+    outcome.message = "the search space is exhausted: no plan exists";
+  }
+  return outcome;
+}
+
+}  // namespace artiplan::search::detail
