@@ -1,5 +1,6 @@
 #include "search/lama.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace artiplan::search::detail {
@@ -18,7 +19,8 @@ LamaSearch::LamaSearch(const CompiledTask& task, const SuccessorGenerator& gener
 std::size_t LamaSearch::memory_bytes() const {
   std::size_t entries = 0;
   for (const Queue& q : queues_) entries += q.size();
-  return base_memory_bytes() + entries * sizeof(Entry) * 2 + accepted_.capacity() * 8 + closed_.capacity();
+  return base_memory_bytes() + entries * sizeof(Entry) * 2 + ops_.capacity() * 4 + accepted_.capacity() * 8 +
+         closed_.capacity();
 }
 
 std::int64_t LamaSearch::key(std::int64_t g, std::int64_t h) const {
@@ -31,15 +33,18 @@ void LamaSearch::grow_accepted() {
   if (accepted_.size() < needed) accepted_.resize(std::max(needed, accepted_.size() * 2), 0);
 }
 
-bool LamaSearch::pop(Entry& entry) {
+bool LamaSearch::pop(StateId& parent, std::uint32_t& op) {
   // The non-empty list with the lowest priority; each pop costs its list one unit (Fast Downward's alternation).
   std::size_t best = num_queues_;
   for (std::size_t q = 0; q < num_queues_; ++q)
     if (!queues_[q].empty() && (best == num_queues_ || priority_[q] < priority_[best])) best = q;
   if (best == num_queues_) return false;
   ++priority_[best];
-  entry = queues_[best].top();
+  Entry entry = queues_[best].top();
   queues_[best].pop();
+  parent = entry.parent;
+  op = ops_[entry.begin++];
+  if (entry.begin < entry.end) queues_[best].push(entry);
   return true;
 }
 
@@ -80,18 +85,37 @@ void LamaSearch::expand(StateId state) {
     }
     for (std::uint32_t op : preferred_) preferred_mask_[op] = 1;
   }
+  // Keys use the parent's values (lazy search) and the successors' g, which differ only with costs under
+  // weighted A*: with costs, one entry per distinct operator cost keeps the keys exact.
   const std::int64_t g = g_[state];
-  for (std::uint32_t op : applicable_) {
-    const std::int64_t next_g = g + op_cost(op);
-    const bool preferred = preferred_mask_[op] != 0;
+  auto push_group = [&](bool only_preferred) {
+    const auto begin = static_cast<std::uint32_t>(ops_.size());
+    for (std::uint32_t op : applicable_)
+      if (!only_preferred || preferred_mask_[op] != 0) ops_.push_back(op);
+    const auto end = static_cast<std::uint32_t>(ops_.size());
+    if (begin == end) return;
     const std::uint64_t seq = sequence_++;
-    queues_[0].push({key(next_g, h_ff_), seq, state, op});
-    if (preferred) queues_[1].push({key(next_g, h_ff_), seq, state, op});
-    if (lm_ != nullptr) {
-      queues_[2].push({key(next_g, h_lm_), seq, state, op});
-      if (preferred) queues_[3].push({key(next_g, h_lm_), seq, state, op});
+    const std::size_t first = only_preferred ? 1 : 0;
+    if (config_.weight == 0 || unit_cost_) {
+      const std::int64_t next_g = g + (applicable_.empty() ? 0 : op_cost(ops_[begin]));
+      queues_[first].push({key(next_g, h_ff_), seq, state, begin, end});
+      if (lm_ != nullptr) queues_[first + 2].push({key(next_g, h_lm_), seq, state, begin, end});
+      return;
     }
-  }
+    // Weighted A* with costs: sort the group by cost and push one entry per cost.
+    std::stable_sort(ops_.begin() + begin, ops_.begin() + end,
+                     [&](std::uint32_t a, std::uint32_t b) { return op_cost(a) < op_cost(b); });
+    for (std::uint32_t i = begin; i < end;) {
+      std::uint32_t j = i + 1;
+      while (j < end && op_cost(ops_[j]) == op_cost(ops_[i])) ++j;
+      const std::int64_t next_g = g + op_cost(ops_[i]);
+      queues_[first].push({key(next_g, h_ff_), seq, state, i, j});
+      if (lm_ != nullptr) queues_[first + 2].push({key(next_g, h_lm_), seq, state, i, j});
+      i = j;
+    }
+  };
+  push_group(false);
+  if (!preferred_.empty()) push_group(true);
   for (std::uint32_t op : preferred_) preferred_mask_[op] = 0;
 }
 
@@ -124,29 +148,30 @@ Outcome LamaSearch::run() {
       outcome.status = *limit;
       return outcome;
     }
-    Entry entry{};
-    if (!pop(entry)) break;
-    const std::int64_t g = g_[entry.parent] + op_cost(entry.op);
+    StateId parent = no_state;
+    std::uint32_t op = 0;
+    if (!pop(parent, op)) break;
+    const std::int64_t g = g_[parent] + op_cost(op);
     if (g >= config_.cost_bound) {
       ++bound_pruned_;
       continue;
     }
     bool is_new = false;
-    const StateId state = generate(entry.parent, entry.op, is_new);
+    const StateId state = generate(parent, op, is_new);
     if (state == no_state) continue;
     if (is_new) {
       grow_accepted();
-      if (lm_ != nullptr) lm_->progress(accepted(entry.parent), registry_.get(state), accepted(state));
+      if (lm_ != nullptr) lm_->progress(accepted(parent), registry_.get(state), accepted(state));
     } else {
       // Another path: a landmark counts as accepted only if it is on every path found so far.
       if (lm_ != nullptr) {
-        lm_->progress(accepted(entry.parent), registry_.get(state), scratch_accepted_.data());
+        lm_->progress(accepted(parent), registry_.get(state), scratch_accepted_.data());
         std::uint64_t* mine = accepted(state);
         for (std::uint32_t w = 0; w < lm_words_; ++w) mine[w] &= scratch_accepted_[w];
       }
       if (!config_.reopen || g >= g_[state]) continue;
     }
-    set_node(state, entry.parent, entry.op, g);
+    set_node(state, parent, op, g);
     if (closed_.size() < registry_.size()) closed_.resize(registry_.size(), 0);
     closed_[state] = 1;
     if (task_.is_goal(registry_.get(state))) {

@@ -33,19 +33,22 @@ class LamaSearch : public SearchBase {
   Outcome run();
 
  private:
+  // One entry per expanded state and list: its successors' operators are ops_[begin, end), all with one key.
+  // Popping takes the first and puts the rest back with the same key and sequence number, which keeps the
+  // order of one entry per successor at a fraction of the memory (4 bytes per successor).
   struct Entry {
     std::int64_t key;
     std::uint64_t sequence;
     StateId parent;
-    std::uint32_t op;  // no_op: the root
+    std::uint32_t begin, end;
     bool operator>(const Entry& other) const {
       return key != other.key ? key > other.key : sequence > other.sequence;
     }
   };
   using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<>>;
-  static constexpr std::uint32_t no_op = 0xFFFFFFFFU;
 
-  bool pop(Entry& entry);
+  /// The next (parent, operator) pair to generate.
+  bool pop(StateId& parent, std::uint32_t& op);
   [[nodiscard]] std::int64_t key(std::int64_t g, std::int64_t h) const;
   /// Evaluates `state` with both heuristics; false for a dead end or an interrupted evaluation.
   bool evaluate(StateId state);
@@ -65,6 +68,7 @@ class LamaSearch : public SearchBase {
   std::int64_t h_ff_ = 0, h_lm_ = 0;
   std::int64_t best_ff_ = std::numeric_limits<std::int64_t>::max();
   std::int64_t best_lm_ = std::numeric_limits<std::int64_t>::max();
+  std::vector<std::uint32_t> ops_;  // operator lists of the entries
   std::vector<std::uint64_t> accepted_;
   std::vector<std::uint64_t> scratch_accepted_;
   std::vector<std::uint8_t> closed_;
