@@ -15,14 +15,26 @@ LimitGuard::LimitGuard(const Limits& limits, Observer* observer, Statistics& sta
 
 double LimitGuard::elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
 
+bool LimitGuard::take_turn(Clock::time_point now) {
+  if (!pause_ || now < slice_end_ || expired_) return true;
+  slice_end_ = Clock::time_point::max();  // the scheduler sets the next one
+  if (pause_()) return true;
+  expired_ = true;
+  return false;
+}
+
 bool LimitGuard::out_of_time() {
-  if (!expired_ && std::chrono::duration<double>(Clock::now() - start_).count() >= time_limit_) expired_ = true;
+  if (expired_) return true;
+  const Clock::time_point now = Clock::now();
+  if (!take_turn(now)) return true;
+  if (std::chrono::duration<double>(Clock::now() - start_).count() >= time_limit_) expired_ = true;
   return expired_;
 }
 
 std::optional<Status> LimitGuard::check_now(std::size_t bytes_in_use) {
   const std::size_t bytes = bytes_in_use + retained_bytes;
   statistics_.peak_memory_bytes = std::max(statistics_.peak_memory_bytes, bytes);
+  if (!take_turn(Clock::now())) return Status::time_limit;
   const Clock::time_point now = Clock::now();
   // Aim at one clock read every 0.1-1 ms: calls that take long (an expansion whose successors need costly
   // heuristic values) are checked one by one, cheap ones in batches of up to 256.

@@ -51,6 +51,11 @@ class LimitGuard {
   [[nodiscard]] Observer* observer() const { return observer_; }
   /// Memory held by engines that finished but whose results are still alive (added to every check).
   std::size_t retained_bytes = 0;
+  /// Taking turns with other stages (interleaving.hpp): once the clock passes `end`, the next limit check
+  /// calls `pause`, which blocks until this stage's next turn and returns false when the stage must stop (its
+  /// checks then report time_limit). Set before the stage starts and, for `end`, before each turn.
+  void set_turns(std::function<bool()> pause) { pause_ = std::move(pause); }
+  void set_slice_end(Clock::time_point end) { slice_end_ = end; }
   void message(const std::string& text) const {
     if (observer_ != nullptr) observer_->on_message(text);
   }
@@ -65,6 +70,10 @@ class LimitGuard {
   std::uint64_t next_check_ = 0;
   std::uint64_t interval_ = 1;  ///< calls between two clock reads, adapted to how long the calls take
   bool expired_ = false;
+  std::function<bool()> pause_;
+  Clock::time_point slice_end_ = Clock::time_point::max();
+  /// Pauses when the slice is over; false when the stage must stop.
+  bool take_turn(Clock::time_point now);
   Clock::time_point last_check_;
   Clock::time_point last_progress_;
 };
@@ -77,6 +86,7 @@ struct Outcome {
   std::string message;
   bool complete = true;  ///< false: the engine is incomplete, so "unsolvable" only means "no plan found"
   std::string engine;    ///< set by portfolios: the engine that produced this outcome
+  std::vector<StageStatistics> stages;  ///< set by portfolios
 };
 
 /// Adapts a packed state to the public StateView (for the pruner).

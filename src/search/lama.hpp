@@ -41,9 +41,7 @@ class LamaSearch : public SearchBase {
     std::uint64_t sequence;
     StateId parent;
     std::uint32_t begin, end;
-    bool operator>(const Entry& other) const {
-      return key != other.key ? key > other.key : sequence > other.sequence;
-    }
+    bool operator>(const Entry& other) const { return key != other.key ? key > other.key : sequence > other.sequence; }
   };
   using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<>>;
 

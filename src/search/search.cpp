@@ -152,10 +152,11 @@ SearchResult run_engine(const task::Task& task, const SearchOptions& options, co
     result.cost = outcome.cost;
     result.message = std::move(outcome.message);
     if (!outcome.engine.empty()) result.engine = outcome.engine;
+    result.stages = std::move(outcome.stages);
   } catch (const std::bad_alloc&) {
-    result = SearchResult{Status::memory_limit, {}, 0, result.statistics, spec.info.name, "out of memory"};
+    result = SearchResult{Status::memory_limit, {}, 0, result.statistics, spec.info.name, "out of memory", {}};
   } catch (const std::length_error& e) {
-    result = SearchResult{Status::memory_limit, {}, 0, result.statistics, spec.info.name, e.what()};
+    result = SearchResult{Status::memory_limit, {}, 0, result.statistics, spec.info.name, e.what(), {}};
   }
   if (result.status == Status::time_limit && result.message.empty()) result.message = "time limit reached";
   if (result.status == Status::memory_limit && result.message.empty()) result.message = "memory limit reached";

@@ -9,8 +9,12 @@ const std::vector<std::vector<Condition>>& SearchContext::goal_agenda() {
   return *agenda_;
 }
 
+// A stage may be paused while it builds the graph (its stop function is where turns are taken) and another stage
+// may build it meanwhile: the first graph finished is kept, so that references handed out stay valid.
 const landmarks::LandmarkGraph& SearchContext::landmark_graph(const std::function<bool()>& stop) {
-  if (!graph_) graph_ = std::make_unique<landmarks::LandmarkGraph>(task.task, !task.task.has_action_costs(), stop);
+  if (graph_) return *graph_;
+  auto built = std::make_unique<landmarks::LandmarkGraph>(task.task, !task.task.has_action_costs(), stop);
+  if (!graph_) graph_ = std::move(built);
   return *graph_;
 }
 

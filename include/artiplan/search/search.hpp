@@ -71,6 +71,15 @@ struct SearchOptions {
   bool decompose = true;
 };
 
+/// What one stage of a portfolio (`auto`) did: stages take turns, so every started stage has a line.
+struct StageStatistics {
+  std::string engine;
+  Status status = Status::time_limit;  ///< time_limit also for a stage stopped because another one finished first
+  std::uint32_t turns = 0;             ///< slices it was given
+  double seconds = 0;                  ///< time it ran (paused time not counted)
+  std::uint64_t expanded = 0;
+};
+
 struct SearchResult {
   Status status = Status::unsupported;
   std::vector<task::OperatorId> plan;  ///< operator ids, in order
@@ -78,6 +87,7 @@ struct SearchResult {
   Statistics statistics;
   std::string engine;   ///< the engine that produced the result (for auto: the one that solved)
   std::string message;  ///< why, for anything but solved
+  std::vector<StageStatistics> stages;  ///< for portfolios: one entry per stage started, in stage order
 };
 
 /// Solves a task. Never throws for search outcomes; an unknown engine name or an engine that cannot handle the

@@ -47,7 +47,7 @@ class LandmarkCount {
   std::uint32_t words_;
   std::vector<std::uint32_t> var_, value_;
   std::vector<std::uint8_t> achievable_;
-  std::vector<std::uint8_t> needed_;        // of the last evaluate()
+  std::vector<std::uint8_t> needed_;  // of the last evaluate()
   std::vector<std::uint8_t> applicable_mask_;
   std::vector<std::uint8_t> preferred_mask_;
   const std::uint64_t* last_accepted_ = nullptr;

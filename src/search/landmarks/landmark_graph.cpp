@@ -65,9 +65,12 @@ class EffectRelaxation {
       for (std::uint32_t i = 0; i < items; ++i)
         for (task::FactId f : range_of(i)) index[fill[f]++] = i;
     };
-    build(num_units, [&](std::uint32_t u) { return unit_pre(u); }, fact_units_begin_, fact_units_);
-    build(eff_unit_.size(), [&](std::uint32_t e) { return eff_cond(e); }, fact_conds_begin_, fact_conds_);
-    build(eff_unit_.size(), [&](std::uint32_t e) { return eff_add(e); }, fact_adders_begin_, fact_adders_);
+    build(
+        num_units, [&](std::uint32_t u) { return unit_pre(u); }, fact_units_begin_, fact_units_);
+    build(
+        eff_unit_.size(), [&](std::uint32_t e) { return eff_cond(e); }, fact_conds_begin_, fact_conds_);
+    build(
+        eff_unit_.size(), [&](std::uint32_t e) { return eff_add(e); }, fact_adders_begin_, fact_adders_);
     reached_.resize(num_facts);
     unit_left_.resize(num_units);
     eff_left_.resize(eff_unit_.size());
@@ -149,7 +152,8 @@ bool interferes(const task::Task& task, const Landmark& a, task::FactId b) {
   if (a.achievers.empty()) return false;
   auto destroys = [&](std::span<const task::FactId> adds, std::span<const task::FactId> dels) {
     if (std::find(dels.begin(), dels.end(), b) != dels.end()) return true;
-    return std::any_of(adds.begin(), adds.end(), [&](task::FactId f) { return f != b && task.fact(f).variable == fb.variable; });
+    return std::any_of(adds.begin(), adds.end(),
+                       [&](task::FactId f) { return f != b && task.fact(f).variable == fb.variable; });
   };
   for (const Achiever& achiever : a.achievers) {
     const task::OperatorView op = task.op(achiever.op);
@@ -356,7 +360,8 @@ bool LandmarkGraph::has_ordering(std::uint32_t from, std::uint32_t to, OrderingK
 std::size_t LandmarkGraph::memory_bytes() const {
   std::size_t bytes = orderings_.capacity() * sizeof(Ordering) + of_fact_.capacity() * 4;
   for (const Landmark& l : landmarks_)
-    bytes += sizeof(Landmark) + l.achievers.capacity() * sizeof(Achiever) + (l.parents.capacity() + l.children.capacity()) * 4;
+    bytes += sizeof(Landmark) + l.achievers.capacity() * sizeof(Achiever) +
+             (l.parents.capacity() + l.children.capacity()) * 4;
   return bytes;
 }
 

@@ -41,10 +41,10 @@ struct Landmark {
   task::FactId fact = 0;
   bool goal = false;
   bool initially_true = false;
-  std::vector<Achiever> achievers;  ///< every achiever in the task (operators only; axioms are left out)
-  std::int64_t min_cost = 0;        ///< cheapest achiever's cost (0 for a derived fact)
-  std::vector<std::uint32_t> parents;            ///< orderings into it (indices into orderings())
-  std::vector<std::uint32_t> children;           ///< orderings out of it
+  std::vector<Achiever> achievers;      ///< every achiever in the task (operators only; axioms are left out)
+  std::int64_t min_cost = 0;            ///< cheapest achiever's cost (0 for a derived fact)
+  std::vector<std::uint32_t> parents;   ///< orderings into it (indices into orderings())
+  std::vector<std::uint32_t> children;  ///< orderings out of it
 };
 
 class LandmarkGraph {

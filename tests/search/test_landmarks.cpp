@@ -1,0 +1,229 @@
+// Landmarks and orderings on a small hand-made task whose landmarks are known by hand, and the landmark-count
+// bookkeeping (accepted landmarks along a path, landmarks required again).
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "search/compiled_task.hpp"
+#include "search/landmarks/landmark_count.hpp"
+#include "search/landmarks/landmark_graph.hpp"
+#include "search/transition.hpp"
+#include "search_test_support.hpp"
+
+namespace artiplan::search {
+namespace {
+
+using landmarks::LandmarkGraph;
+using landmarks::OrderingKind;
+
+// A robot at A, B or C (one variable); the door between B and C opens with a key that lies at A.
+//   move-a-b, move-b-a, move-b-c (needs the door open), pick-key (at A), open-door (at B, with the key).
+struct DoorTask {
+  task::Task task;
+  task::FactId at_a, at_b, at_c, key, open;
+};
+
+DoorTask door_task(std::vector<task::Literal> goal, bool conditional_key = false) {
+  task::TaskBuilder b;
+  DoorTask d;
+  d.at_a = b.add_fact("at-a");
+  d.at_b = b.add_fact("at-b");
+  d.at_c = b.add_fact("at-c");
+  d.key = b.add_fact("have-key");
+  d.open = b.add_fact("door-open");
+  b.add_variable("at", {d.at_a, d.at_b, d.at_c}, false);
+  auto move = [&](const char* name, task::FactId from, task::FactId to, std::vector<task::FactId> extra) {
+    b.begin_operator(name, {}, 1);
+    b.add_precondition({from, true});
+    for (task::FactId f : extra) b.add_precondition({f, true});
+    b.add_effect(to, true);
+    b.add_effect(from, false);
+  };
+  move("move-a-b", d.at_a, d.at_b, {});
+  move("move-b-a", d.at_b, d.at_a, {});
+  move("move-b-c", d.at_b, d.at_c, {d.open});
+  if (conditional_key) {
+    // "grab": picks the key up only when the robot is at A (a conditional effect).
+    b.begin_operator("grab", {}, 1);
+    const task::Literal at_a{d.at_a, true};
+    const task::FactId key = d.key;
+    b.add_conditional_effect(std::span<const task::Literal>(&at_a, 1), std::span<const task::FactId>(&key, 1), {});
+  } else {
+    b.begin_operator("pick-key", {}, 1);
+    b.add_precondition({d.at_a, true});
+    b.add_effect(d.key, true);
+  }
+  b.begin_operator("open-door", {}, 1);
+  b.add_precondition({d.at_b, true});
+  b.add_precondition({d.key, true});
+  b.add_effect(d.open, true);
+  b.set_initial({d.at_a});
+  b.set_goal(std::move(goal));
+  d.task = b.finish();
+  return d;
+}
+
+std::vector<std::pair<task::FactId, task::FactId>> orderings(const LandmarkGraph& g, OrderingKind kind) {
+  std::vector<std::pair<task::FactId, task::FactId>> out;
+  for (const landmarks::Ordering& o : g.orderings())
+    if (o.kind == kind) out.emplace_back(g.landmark(o.from).fact, g.landmark(o.to).fact);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<task::FactId> landmark_facts(const LandmarkGraph& g) {
+  std::vector<task::FactId> facts;
+  for (std::uint32_t i = 0; i < g.size(); ++i) facts.push_back(g.landmark(i).fact);
+  std::sort(facts.begin(), facts.end());
+  return facts;
+}
+
+TEST(Landmarks, DoorTaskLandmarksAndGreedyNecessaryOrderings) {
+  for (bool conditional : {false, true}) {
+    SCOPED_TRACE(conditional ? "key by a conditional effect" : "key by a precondition");
+    const DoorTask probe = door_task({{0, true}}, conditional);  // fact ids do not depend on the goal
+    const DoorTask t = door_task({{probe.at_c, true}}, conditional);
+    const LandmarkGraph g(t.task);
+    EXPECT_FALSE(g.unreachable_landmark());
+    EXPECT_EQ(landmark_facts(g), (std::vector<task::FactId>{t.at_a, t.at_b, t.at_c, t.key, t.open}));
+    // at-c <- move-b-c (at-b, door-open); door-open <- open-door (at-b, have-key); at-b <- move-a-b (at-a);
+    // have-key <- pick-key (at-a), or grab's conditional effect, whose condition at-a counts as a precondition.
+    std::vector<std::pair<task::FactId, task::FactId>> expected{{t.at_a, t.at_b}, {t.at_a, t.key}, {t.at_b, t.at_c},
+                                                                {t.at_b, t.open}, {t.key, t.open}, {t.open, t.at_c}};
+    std::sort(expected.begin(), expected.end());
+    EXPECT_EQ(orderings(g, OrderingKind::greedy_necessary), expected);
+    // C cannot be reached without the key first: a natural ordering (move-b-c itself does not need the key).
+    const auto natural = orderings(g, OrderingKind::natural);
+    EXPECT_NE(std::find(natural.begin(), natural.end(), std::make_pair(t.key, t.at_c)), natural.end());
+    EXPECT_EQ(g.landmark(g.of_fact(t.at_c)).goal, true);
+    EXPECT_EQ(g.landmark(g.of_fact(t.at_a)).initially_true, true);
+  }
+}
+
+TEST(Landmarks, ReasonableOrderingBeforeAGoalThatMustBeLeft) {
+  // A star: the robot at A can go to B or to C; a lamp is switched on at C. Goals: the robot at B and the lamp
+  // on. Reaching C gives up B, so C is reasonably ordered before the goal at-b, and at-b reached first is not
+  // accepted (it will have to be reached again).
+  task::TaskBuilder b;
+  const task::FactId at_a = b.add_fact("at-a"), at_b = b.add_fact("at-b"), at_c = b.add_fact("at-c");
+  const task::FactId lamp = b.add_fact("lamp-on");
+  b.add_variable("at", {at_a, at_b, at_c}, false);
+  auto move = [&](const char* name, task::FactId from, task::FactId to) {
+    b.begin_operator(name, {}, 1);
+    b.add_precondition({from, true});
+    b.add_effect(to, true);
+    b.add_effect(from, false);
+  };
+  move("move-a-b", at_a, at_b);
+  move("move-b-a", at_b, at_a);
+  move("move-a-c", at_a, at_c);
+  move("move-c-a", at_c, at_a);
+  b.begin_operator("switch-on", {}, 1);
+  b.add_precondition({at_c, true});
+  b.add_effect(lamp, true);
+  b.set_initial({at_a});
+  b.set_goal({{at_b, true}, {lamp, true}});
+  const task::Task t = b.finish();
+  const LandmarkGraph g(t);
+  EXPECT_EQ(landmark_facts(g), (std::vector<task::FactId>{at_a, at_b, at_c, lamp}));
+  const auto reasonable = orderings(g, OrderingKind::reasonable);
+  EXPECT_NE(std::find(reasonable.begin(), reasonable.end(), std::make_pair(at_c, at_b)), reasonable.end());
+
+  const detail::CompiledTask compiled(t);
+  detail::Transition transition(compiled);
+  landmarks::LandmarkCount count(compiled, g, true);
+  std::vector<detail::Word> s(compiled.layout.words()), next(s.size());
+  transition.initial_state(s.data());
+  std::vector<std::uint64_t> accepted(count.words()), after(count.words());
+  count.initial(s.data(), accepted.data());
+  EXPECT_EQ(count.evaluate(s.data(), accepted.data()), 3);
+  // move-a-b: at-b holds but is not accepted (C comes first), and at-a, left for B, is required again (at-c
+  // needs it): 3 + 1. Accepting at-b would have given 2 + 1.
+  transition.apply(s.data(), 0, next.data());
+  count.progress(accepted.data(), next.data(), after.data());
+  EXPECT_EQ(count.evaluate(next.data(), after.data()), 4);
+}
+
+TEST(Landmarks, UnreachableGoalIsReported) {
+  task::TaskBuilder b;
+  const task::FactId here = b.add_fact("here");
+  const task::FactId there = b.add_fact("there");
+  b.set_initial({here});
+  b.set_goal({{there, true}});
+  const LandmarkGraph g(b.finish());
+  EXPECT_TRUE(g.unreachable_landmark());
+}
+
+TEST(Landmarks, CountFollowsAcceptedLandmarksAlongAPath) {
+  const DoorTask probe = door_task({{0, true}});
+  const DoorTask t = door_task({{probe.at_c, true}});
+  const detail::CompiledTask compiled(t.task);
+  detail::Transition transition(compiled);
+  const LandmarkGraph g(t.task);
+  landmarks::LandmarkCount count(compiled, g, true);
+  std::vector<detail::Word> s(compiled.layout.words()), next(s.size());
+  transition.initial_state(s.data());
+  std::vector<std::uint64_t> accepted(count.words()), after(count.words());
+  count.initial(s.data(), accepted.data());
+  EXPECT_EQ(count.evaluate(s.data(), accepted.data()), 4);  // all but at-a
+  // The preferred operator achieves a landmark whose predecessors are accepted: pick-key or move-a-b.
+  auto op_named = [&](std::string_view name) {
+    for (task::OperatorId o = 0; o < t.task.num_operators(); ++o)
+      if (t.task.op(o).name == name) return o;
+    return task::OperatorId{0};
+  };
+  std::vector<std::uint32_t> preferred;
+  count.preferred(s.data(), std::vector<std::uint32_t>{op_named("move-a-b"), op_named("pick-key")}, preferred);
+  std::sort(preferred.begin(), preferred.end());
+  EXPECT_EQ(preferred.size(), 2U);
+  // Walk: move-a-b first: at-b is accepted, but at-a is now required again (the key, not yet accepted, needs
+  // it), so the estimate stays 3 + 1; back at A, at-b is required again in turn (door-open needs it).
+  transition.apply(s.data(), op_named("move-a-b"), next.data());
+  count.progress(accepted.data(), next.data(), after.data());
+  EXPECT_EQ(count.evaluate(next.data(), after.data()), 4);
+  s = next;
+  accepted = after;
+  transition.apply(s.data(), op_named("move-b-a"), next.data());
+  count.progress(accepted.data(), next.data(), after.data());
+  EXPECT_EQ(count.evaluate(next.data(), after.data()), 4);  // 3 not accepted + at-b required again
+  s = next;
+  accepted = after;
+  transition.apply(s.data(), op_named("pick-key"), next.data());
+  count.progress(accepted.data(), next.data(), after.data());
+  EXPECT_EQ(count.evaluate(next.data(), after.data()), 3);  // at-c, door-open + at-b required again
+  s = next;
+  accepted = after;
+  for (const char* name : {"move-a-b", "open-door", "move-b-c"}) {
+    transition.apply(s.data(), op_named(name), next.data());
+    count.progress(accepted.data(), next.data(), after.data());
+    s = next;
+    accepted = after;
+  }
+  EXPECT_TRUE(compiled.is_goal(s.data()));
+  EXPECT_EQ(count.evaluate(s.data(), accepted.data()), 0);
+}
+
+TEST(Landmarks, LamaSolvesTheBundledClassicDomainsWithValidPlans) {
+  for (const char* domain : {"blocksworld", "briefcase", "gripper", "towers-derived", "travel-costs"}) {
+    for (const char* problem : {"p01", "p02"}) {
+      SCOPED_TRACE(std::string(domain) + "/" + problem);
+      const std::string dir = std::string("domains/classic/") + domain + "/";
+      const testing::LoadedTask loaded =
+          testing::load_task(testing::source_path(dir + "domain.pddl"), testing::source_path(dir + problem + ".pddl"));
+      for (bool anytime : {false, true}) {
+        SearchOptions options;
+        options.engine = "lama";
+        options.anytime = anytime;
+        options.limits.time_seconds = 20;
+        const SearchResult result = solve(loaded.task, options);
+        ASSERT_EQ(result.status, Status::solved) << result.message;
+        const plan::ValidationResult verdict = testing::validate_plan(loaded, result.plan);
+        EXPECT_TRUE(verdict.valid) << verdict.summary();
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace artiplan::search
