@@ -28,11 +28,6 @@ Outcome no_heuristic(const std::string& name) {
 
 }  // namespace
 
-std::string default_heuristic(const std::string& engine) {
-  if (engine == "astar") return "lmcut";
-  return "ff";
-}
-
 Outcome run_gbfs(const EngineInput& in, bool lazy) {
   const std::string name = in.options.heuristic.empty() ? "ff" : in.options.heuristic;
   auto heuristic = heuristic_for(in, name);

@@ -440,7 +440,7 @@ constexpr std::size_t max_stage_states = 100'000;
 
 Outcome run_agenda(const EngineInput& in) {
   const CompiledTask& t = in.task;
-  std::vector<std::vector<Condition>> stages = goal_agenda(t);
+  const std::vector<std::vector<Condition>>& stages = in.context.goal_agenda();
   const MovedVariables moved = moved_variables(t);
   std::vector<bool> is_moved(t.domain_size.size(), false);
   for (std::uint32_t v : moved.vars) is_moved[v] = true;

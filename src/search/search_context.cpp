@@ -1,0 +1,21 @@
+#include "search/search_context.hpp"
+
+#include "search/goal_agenda.hpp"
+
+namespace artiplan::search::detail {
+
+const std::vector<std::vector<Condition>>& SearchContext::goal_agenda() {
+  if (!agenda_) agenda_ = detail::goal_agenda(task);
+  return *agenda_;
+}
+
+// A stage may be paused while it builds the graph (its stop function is where turns are taken) and another stage
+// may build it meanwhile: the first graph finished is kept, so that references handed out stay valid.
+const landmarks::LandmarkGraph& SearchContext::landmark_graph(const std::function<bool()>& stop) {
+  if (graph_) return *graph_;
+  auto built = std::make_unique<landmarks::LandmarkGraph>(task.task, !task.task.has_action_costs(), stop);
+  if (!graph_) graph_ = std::move(built);
+  return *graph_;
+}
+
+}  // namespace artiplan::search::detail
