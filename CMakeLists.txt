@@ -26,16 +26,18 @@ find_package(apriltag 3.3 QUIET)
 find_package(Eigen3 3.4 QUIET NO_MODULE)
 find_package(urdfdom QUIET) # urdfdom ships no version file: never pass a version
 find_package(nlohmann_json 3 REQUIRED)
+find_package(fcl 0.7 QUIET)  # collision checking for artiplan::robot (imported target `fcl`)
+find_package(ompl QUIET)     # transit planning for artiplan::robot (variables only, no imported target)
 set(_have_perception OFF)
 if(OpenCV_FOUND AND apriltag_FOUND AND nlohmann_json_FOUND)
   set(_have_perception ON)
 endif()
 set(_have_robot OFF)
-if(Eigen3_FOUND AND urdfdom_FOUND AND nlohmann_json_FOUND)
+if(Eigen3_FOUND AND urdfdom_FOUND AND nlohmann_json_FOUND AND fcl_FOUND AND OMPL_FOUND)
   set(_have_robot ON)
 endif()
 option(ARTIPLAN_WITH_PERCEPTION "Build artiplan::perception (OpenCV + AprilTag)" ${_have_perception})
-option(ARTIPLAN_WITH_ROBOT "Build artiplan::robot (Eigen + urdfdom)" ${_have_robot})
+option(ARTIPLAN_WITH_ROBOT "Build artiplan::robot (Eigen + urdfdom + FCL + OMPL)" ${_have_robot})
 
 set(ARTIPLAN_WARNINGS -Wall -Wextra -Wpedantic)
 # g++ 12 reports -Wrestrict inside libstdc++'s own std::string concatenation at -O2 (GCC bug 105329, fixed in
@@ -67,6 +69,14 @@ endif()
 if(ARTIPLAN_WITH_ROBOT)
   artiplan_module(robot DIRS robot
                   DEPENDS artiplan::articulated Eigen3::Eigen urdfdom::urdfdom_model nlohmann_json::nlohmann_json)
+  # FCL and OMPL stay inside the module: no header of ours includes them. OMPL_LIBRARIES also lists Boost's
+  # unversioned .so files, which Debian ships only in the Boost -dev packages; libompl.so needs just its own
+  # (versioned) Boost libraries, found through its DT_NEEDED entries.
+  if(TARGET artiplan_robot)
+    find_library(ARTIPLAN_OMPL_LIBRARY NAMES ompl HINTS ${OMPL_LIBRARY_DIRS} REQUIRED)
+    target_link_libraries(artiplan_robot PRIVATE fcl ${ARTIPLAN_OMPL_LIBRARY})
+    target_include_directories(artiplan_robot SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+  endif()
 endif()
 if(ARTIPLAN_WITH_PERCEPTION AND ARTIPLAN_WITH_ROBOT)
   artiplan_module(pipeline DIRS pipeline DEPENDS artiplan::perception artiplan::robot)

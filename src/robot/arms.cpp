@@ -8,7 +8,7 @@ namespace artiplan::robot {
 std::vector<Arm> make_arms(const RobotModel& model, const Scene& scene) {
   std::vector<Arm> arms;
   for (const ArmSpec& spec : scene.arms) {
-    Arm arm{spec.name, {}, {}};
+    Arm arm{spec.name, {}, {}, spec.jaw_closed, spec.jaw_open};
     try {
       arm.chain = model.chain(spec.base_link, spec.tip_link);
     } catch (const RobotModelError& error) {

@@ -97,6 +97,19 @@ std::vector<Eigen::Vector3d> joint_positions(const KinematicChain& chain, const 
   return positions;
 }
 
+std::vector<Eigen::Isometry3d> link_frames(const KinematicChain& chain, const Eigen::VectorXd& q) {
+  assert(static_cast<std::size_t>(q.size()) == chain.dof());
+  std::vector<Eigen::Isometry3d> frames;
+  frames.reserve(chain.dof() + 1);
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  for (std::size_t i = 0; i < chain.joints.size(); ++i) {
+    pose = pose * chain.joints[i].origin * joint_motion(chain.joints[i], q[static_cast<Eigen::Index>(i)]);
+    frames.push_back(pose);
+  }
+  frames.push_back(pose * chain.tip_offset);
+  return frames;
+}
+
 double reach_bound(const KinematicChain& chain) {
   double reach = 0;
   for (std::size_t i = 1; i < chain.joints.size(); ++i) reach += chain.joints[i].origin.translation().norm();

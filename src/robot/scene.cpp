@@ -21,6 +21,10 @@ std::vector<ArmSpec> Scene::baxter_arms() {
   std::vector<ArmSpec> arms;
   for (const std::string side : {"left", "right"}) {
     ArmSpec arm{side, "base", side + "_gripper", {}};
+    // Pad gap = 2 × (inner face + finger travel 0.020833 when open); inner face 8 mm (paddle), 3.25 mm (half round).
+    const double inner_face = side == "left" ? 0.008 : 0.00325;
+    arm.jaw_closed = 2 * inner_face;
+    arm.jaw_open = 2 * (inner_face + 0.020833);
     for (int i = 0; i < 7; ++i) arm.start.emplace_back(side + "_" + joints[i], side == "left" ? left[i] : left[i] * mirror[i]);
     arms.push_back(std::move(arm));
   }
@@ -90,7 +94,7 @@ class Reader {
 };
 
 ArmSpec read_arm(const Reader& reader) {
-  reader.allow_only({"name", "base_link", "tip_link", "start"});
+  reader.allow_only({"name", "base_link", "tip_link", "start", "jaw"});
   ArmSpec arm;
   reader.string("name", arm.name, true);
   reader.string("base_link", arm.base_link, true);
@@ -102,6 +106,13 @@ ArmSpec read_arm(const Reader& reader) {
       start.number(joint.c_str(), angle);
       arm.start.emplace_back(joint, angle);
     }
+  }
+  if (reader.has("jaw")) {
+    const Reader jaw = reader.object("jaw");
+    jaw.allow_only({"closed", "open"});
+    jaw.number("closed", arm.jaw_closed);
+    jaw.positive("open", arm.jaw_open);
+    if (arm.jaw_closed < 0 || arm.jaw_closed >= arm.jaw_open) jaw.fail("needs 0 <= closed < open");
   }
   return arm;
 }
@@ -116,15 +127,28 @@ Scene parse_scene(const std::string& json_text, const std::string& source_name) 
     throw SceneError(source_name + ": not valid JSON: " + error.what());
   }
   const Reader root(document, "", source_name);
-  root.allow_only({"table", "object_base", "grasp", "arms"});
+  root.allow_only({"table", "object_base", "grasp", "links", "arms"});
   Scene scene;
   if (root.has("table")) {
     const Reader table = root.object("table");
-    table.allow_only({"x", "y", "z", "yaw_deg"});
+    table.allow_only({"x", "y", "z", "yaw_deg", "min_x", "max_x", "min_y", "max_y", "thickness"});
     table.number("x", scene.table.x);
     table.number("y", scene.table.y);
     table.number("z", scene.table.z);
     table.number("yaw_deg", scene.table.yaw_deg);
+    table.number("min_x", scene.table.min_x);
+    table.number("max_x", scene.table.max_x);
+    table.number("min_y", scene.table.min_y);
+    table.number("max_y", scene.table.max_y);
+    table.positive("thickness", scene.table.thickness);
+    if (scene.table.min_x >= scene.table.max_x || scene.table.min_y >= scene.table.max_y)
+      table.fail("the table top needs min_x < max_x and min_y < max_y");
+  }
+  if (root.has("links")) {
+    const Reader links = root.object("links");
+    links.allow_only({"width", "height"});
+    links.positive("width", scene.links.width);
+    links.positive("height", scene.links.height);
   }
   if (root.has("object_base")) {
     const Reader base = root.object("object_base");
@@ -137,11 +161,13 @@ Scene parse_scene(const std::string& json_text, const std::string& source_name) 
   }
   if (root.has("grasp")) {
     const Reader grasp = root.object("grasp");
-    grasp.allow_only({"height", "approach_height", "arc_step_deg", "max_joint_step"});
+    grasp.allow_only({"height", "approach_height", "arc_step_deg", "max_joint_step", "min_separation", "end_margin"});
     grasp.number("height", scene.grasp.height);
     grasp.positive("approach_height", scene.grasp.approach_height);
     grasp.positive("arc_step_deg", scene.grasp.arc_step_deg);
     grasp.positive("max_joint_step", scene.grasp.max_joint_step);
+    grasp.number("min_separation", scene.grasp.min_separation);
+    grasp.number("end_margin", scene.grasp.end_margin);
   }
   if (root.has("arms")) {
     const json& arms = document.at("arms");
@@ -164,19 +190,28 @@ Scene load_scene(const std::string& path) {
 
 std::string write_scene(const Scene& scene) {
   json document;
-  document["table"] = {{"x", scene.table.x}, {"y", scene.table.y}, {"z", scene.table.z}, {"yaw_deg", scene.table.yaw_deg}};
+  document["table"] = {{"x", scene.table.x},         {"y", scene.table.y},         {"z", scene.table.z},
+                       {"yaw_deg", scene.table.yaw_deg}, {"min_x", scene.table.min_x}, {"max_x", scene.table.max_x},
+                       {"min_y", scene.table.min_y},     {"max_y", scene.table.max_y}, {"thickness", scene.table.thickness}};
+  document["links"] = {{"width", scene.links.width}, {"height", scene.links.height}};
   if (scene.object_base)
     document["object_base"] = {
         {"x", scene.object_base->x}, {"y", scene.object_base->y}, {"theta_deg", scene.object_base->theta_deg}};
   document["grasp"] = {{"height", scene.grasp.height},
                        {"approach_height", scene.grasp.approach_height},
                        {"arc_step_deg", scene.grasp.arc_step_deg},
-                       {"max_joint_step", scene.grasp.max_joint_step}};
+                       {"max_joint_step", scene.grasp.max_joint_step},
+                       {"min_separation", scene.grasp.min_separation},
+                       {"end_margin", scene.grasp.end_margin}};
   document["arms"] = json::array();
   for (const ArmSpec& arm : scene.arms) {
     json start = json::object();
     for (const auto& [joint, value] : arm.start) start[joint] = value;
-    document["arms"].push_back({{"name", arm.name}, {"base_link", arm.base_link}, {"tip_link", arm.tip_link}, {"start", start}});
+    document["arms"].push_back({{"name", arm.name},
+                                {"base_link", arm.base_link},
+                                {"tip_link", arm.tip_link},
+                                {"start", start},
+                                {"jaw", {{"closed", arm.jaw_closed}, {"open", arm.jaw_open}}}});
   }
   return document.dump(2) + "\n";
 }

@@ -138,6 +138,7 @@ KinematicChain RobotModel::chain(const std::string& base_link, const std::string
     if (axis.norm() < 1e-9) throw RobotModelError(where + "joint '" + joint.name + "' has a zero axis");
     result.axis = axis.normalized();
     if (result.type == ChainJoint::Type::continuous) {
+      if (joint.limits && joint.limits->velocity > 0) result.max_velocity = joint.limits->velocity;
       result.lower = -std::numeric_limits<double>::infinity();
       result.upper = std::numeric_limits<double>::infinity();
     } else {
@@ -146,6 +147,7 @@ KinematicChain RobotModel::chain(const std::string& base_link, const std::string
         throw RobotModelError(where + "joint '" + joint.name + "' has no <limit>; its range is unknown");
       result.lower = joint.limits->lower;
       result.upper = joint.limits->upper;
+      if (joint.limits->velocity > 0) result.max_velocity = joint.limits->velocity;
       if (!(result.lower <= result.upper))
         throw RobotModelError(where + "joint '" + joint.name + "' has lower limit above its upper limit");
     }

@@ -19,6 +19,7 @@ struct ChainJoint {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit vector in the joint frame
   double lower = 0;  ///< rad or m; -inf for a continuous joint
   double upper = 0;  ///< rad or m; +inf for a continuous joint
+  double max_velocity = 0;  ///< rad/s or m/s from the URDF's <limit velocity>; 0 when none is given
   [[nodiscard]] bool limited() const { return type != Type::continuous; }
 };
 
@@ -47,6 +48,10 @@ Eigen::Isometry3d forward_kinematics(const KinematicChain& chain, const Eigen::V
 
 /// The world position of every moving joint's frame origin (dof() entries) followed by the tip's position.
 std::vector<Eigen::Vector3d> joint_positions(const KinematicChain& chain, const Eigen::VectorXd& q);
+
+/// The pose of every moving joint's frame after its motion (the child link's frame; dof() entries) followed by
+/// the tip's pose, in the base frame.
+std::vector<Eigen::Isometry3d> link_frames(const KinematicChain& chain, const Eigen::VectorXd& q);
 
 /// An upper bound on how far the tip can get from the first joint's origin: the sum of the fixed offsets
 /// along the chain (plus prismatic travel). A target farther than this is out of reach for any q.

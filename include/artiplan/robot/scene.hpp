@@ -24,6 +24,17 @@ struct TableFrame {
   double y = 0.0;
   double z = -0.155;    ///< ... on the table top, 0.155 m below `base` (Gazebo cafe table: 0.775 − 0.93)
   double yaw_deg = 0.0;
+  /// The table top's extent in this frame (metres) and its thickness, for the collision model. The default is a
+  /// generous table in front of the robot.
+  double min_x = -0.45, max_x = 0.95, min_y = -1.2, max_y = 1.2;
+  double thickness = 0.04;
+};
+
+/// The object's links as boxes for the collision model and the grasp check: each link is a bar of its length, this
+/// width and this height, lying on the table top.
+struct LinkShape {
+  double width = 0.04;   ///< m, across the link (what the gripper's jaws close on)
+  double height = 0.02;  ///< m, above the table top
 };
 
 struct GraspSettings {
@@ -32,6 +43,12 @@ struct GraspSettings {
   double arc_step_deg = 5.0;      ///< largest rotation between two arc waypoints
   double max_joint_step = 0.5;    ///< rad: a larger change of any joint between consecutive waypoints of a
                                   ///< grasped motion is a discontinuity (the arm would have to reconfigure)
+  /// Two grippers closer than this (grasp point to grasp point, m) collide: Baxter's wrists are cylinders of
+  /// radius 0.06 m above top-down grippers, plus 1 cm. A rotation whose grasps come closer than this on their
+  /// midpoints is grasped off the midpoints, away from the shared joint; if that is not enough, it is refused.
+  double min_separation = 0.13;
+  /// The closest a grasp point may come to either end of its link (m): half a fingertip along the link plus 5 mm.
+  double end_margin = 0.026;
 };
 
 /// One arm: the chain from `base_link` to the gripper endpoint `tip_link`, and its configuration before the
@@ -41,6 +58,10 @@ struct ArmSpec {
   std::string base_link;
   std::string tip_link;
   std::vector<std::pair<std::string, double>> start;
+  /// The gap between the finger pads with the gripper closed and open (m): a link narrower than `jaw_closed` cannot
+  /// be gripped, one wider than `jaw_open` less 2 mm of play does not fit between the fingers.
+  double jaw_closed = 0.0;
+  double jaw_open = 1.0;
 };
 
 struct Scene {
@@ -48,9 +69,12 @@ struct Scene {
   /// The object's base pose in the table frame; when absent, the object description's own base pose is used.
   std::optional<articulated::Pose2> object_base;
   GraspSettings grasp;
+  LinkShape links;
   std::vector<ArmSpec> arms = baxter_arms();
 
-  /// Baxter's arms from `base` to `left_gripper` / `right_gripper`, starting at the untuck pose of tuck_arms.py.
+  /// Baxter's arms from `base` to `left_gripper` / `right_gripper`, starting at the untuck pose of tuck_arms.py,
+  /// with the electric gripper's extended_narrow fingers in slot 2: paddle tips on the left (pads 16 mm apart
+  /// closed, 57.7 mm open), half-round tips on the right (6.5 mm, 48.2 mm).
   static std::vector<ArmSpec> baxter_arms();
 };
 

@@ -24,6 +24,8 @@ struct Arm {
   std::string name;
   KinematicChain chain;
   Eigen::VectorXd start;
+  double jaw_closed = 0.0;  ///< m between the finger pads, closed (from the scene's ArmSpec)
+  double jaw_open = 1.0;    ///< m, open
 };
 
 /// The scene's two arms built from a robot model. Throws RobotModelError (bad link) or SceneError (a start
