@@ -1,5 +1,7 @@
 // Poses of grippers and links in the robot base frame.
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "artiplan/robot/targets.hpp"
@@ -39,18 +41,49 @@ Eigen::Isometry3d top_down_pose(const Eigen::Vector3d& position, double yaw_deg)
 }
 
 LinkGrasp link_grasp(const Scene& scene, const articulated::ArticulatedObject& object,
-                     const std::vector<double>& absolute, std::size_t link) {
+                     const std::vector<double>& absolute, std::size_t link, double along) {
   articulated::ArticulatedObject placed = object;
   if (scene.object_base) placed.base = *scene.object_base;
   const std::vector<articulated::Point2> points = articulated::chain_points(placed, absolute);
   const articulated::Point2 from = points.at(link - 1);
   const articulated::Point2 to = points.at(link);
-  const double mid_x = (from.x + to.x) / 2, mid_y = (from.y + to.y) / 2;
+  const double mid_x = from.x + along * (to.x - from.x), mid_y = from.y + along * (to.y - from.y);
   const double yaw = scene.table.yaw_deg * radians_per_degree;
   const Eigen::Vector3d position(scene.table.x + std::cos(yaw) * mid_x - std::sin(yaw) * mid_y,
                                  scene.table.y + std::sin(yaw) * mid_x + std::cos(yaw) * mid_y,
                                  scene.table.z + scene.grasp.height);
   return {position, scene.table.yaw_deg + placed.base.theta_deg + absolute.at(link - 1)};
+}
+
+std::optional<GraspSpacing> space_grasps(const Scene& scene, const articulated::ArticulatedObject& object,
+                                         const std::vector<double>& before, const articulated::Rotation& rotation,
+                                         double* best_closest) {
+  const std::size_t i = rotation.joint;  // holder on l_{i-1}, rotator on l_i, both next to j_i
+  const double held_length = object.link_lengths.at(i - 2), turned_length = object.link_lengths.at(i - 1);
+  const double margin = scene.grasp.end_margin;
+  // The least distance between the two grasp points while l_i turns: a from j_i along l_{i-1}, b along l_i.
+  const auto closest = [&](double a, double b) {
+    double least = std::numeric_limits<double>::infinity();
+    const int samples = std::max(2, static_cast<int>(std::ceil(rotation.angle_deg)) + 1);
+    for (int k = 0; k < samples; ++k) {
+      const double turned = before[i - 1] + rotation.direction * rotation.angle_deg * k / (samples - 1);
+      const double between = (turned - before[i - 2] - 180.0) * radians_per_degree;
+      least = std::min(least, std::sqrt(std::max(0.0, a * a + b * b - 2 * a * b * std::cos(between))));
+    }
+    return least;
+  };
+  double best = 0;
+  constexpr int levels = 10;
+  for (int level = 0; level <= levels; ++level) {
+    const double u = static_cast<double>(level) / levels;
+    const double a = held_length / 2 + u * std::max(0.0, held_length / 2 - margin);
+    const double b = turned_length / 2 + u * std::max(0.0, turned_length / 2 - margin);
+    const double least = closest(a, b);
+    best = std::max(best, least);
+    if (least >= scene.grasp.min_separation) return GraspSpacing{1 - a / held_length, b / turned_length, least};
+  }
+  if (best_closest != nullptr) *best_closest = best;
+  return std::nullopt;
 }
 
 const char* to_string(WaypointKind kind) {
@@ -69,6 +102,9 @@ const char* to_string(FailureReason reason) {
     case FailureReason::out_of_reach: return "out of reach";
     case FailureReason::joint_limits: return "joint limits";
     case FailureReason::discontinuity: return "discontinuity";
+    case FailureReason::collision: return "collision";
+    case FailureReason::too_narrow: return "link narrower than the closed jaws";
+    case FailureReason::too_wide: return "link wider than the open jaws";
   }
   return "?";
 }

@@ -161,9 +161,9 @@ ArmPlan best_of_both_yaws(const Arm& arm, const Eigen::VectorXd& from, MakeGoals
 /// The rotating arm's goals for turning link l_joint about j_joint from `before`.
 std::vector<WaypointGoal> rotation_goals(const Scene& scene, const articulated::ArticulatedObject& object,
                                          const std::vector<double>& before, const articulated::Rotation& rotation,
-                                         double flip) {
+                                         double flip, double along) {
   const std::size_t link = rotation.joint;
-  const LinkGrasp start = link_grasp(scene, object, before, link);
+  const LinkGrasp start = link_grasp(scene, object, before, link, along);
   const Eigen::Vector3d up(0, 0, scene.grasp.approach_height);
   const double yaw0 = start.heading_deg + flip;
   std::vector<WaypointGoal> goals;
@@ -176,7 +176,7 @@ std::vector<WaypointGoal> rotation_goals(const Scene& scene, const articulated::
   for (std::size_t k = 1; k <= arcs; ++k) {
     articulated::Rotation part = rotation;
     part.angle_deg = rotation.angle_deg * static_cast<double>(k) / static_cast<double>(arcs);
-    last = link_grasp(scene, object, articulated::apply_rotation(before, part), link).position;
+    last = link_grasp(scene, object, articulated::apply_rotation(before, part), link, along).position;
     last_yaw = yaw0 + rotation.direction * part.angle_deg;  // unwrapped: the gripper turns with the link
     goals.push_back({WaypointKind::arc, true, last, last_yaw});
   }
@@ -208,13 +208,19 @@ std::string ArmFailure::describe() const {
   text << arm << " arm " << role << " l" << link << ": " << to_string(waypoint);
   if (waypoint == WaypointKind::arc) text << " waypoint " << waypoint_index;
   text << " at " << format_position(position) << " yaw " << yaw_deg << " deg: " << to_string(reason);
+  if (!detail.empty()) text << " (" << detail << ")";
   return text.str();
 }
 
 std::string InfeasibleStep::describe() const {
   std::ostringstream text;
   text << "step " << index << " " << format_call(action) << " (j" << rotation.joint << " "
-       << (rotation.direction > 0 ? "+" : "-") << rotation.angle_deg << " deg): no arm assignment reaches it";
+       << (rotation.direction > 0 ? "+" : "-") << rotation.angle_deg << " deg): ";
+  if (!reason.empty()) {
+    text << reason;
+    return text.str();
+  }
+  text << "no arm assignment reaches it";
   for (const ArmFailure& failure : failures) text << "; " << failure.describe();
   return text.str();
 }
@@ -246,14 +252,66 @@ TargetsResult plan_targets(const std::vector<Arm>& arms, const Scene& scene,
     const std::size_t held_link = rotation.joint - 1;  // 0: the still side is the table itself
 
     std::optional<StepTargets> best;
-    InfeasibleStep infeasible{s + 1, step.action, rotation, {}};
+    InfeasibleStep infeasible{s + 1, step.action, rotation, {}, {}};
+    // Two grippers next to one joint need room: off the midpoints if necessary, else the step cannot be done.
+    GraspSpacing spacing;
+    if (held_link > 0) {
+      double closest = 0;
+      if (const std::optional<GraspSpacing> found = space_grasps(scene, object, before, rotation, &closest)) {
+        spacing = *found;
+      } else {
+        std::ostringstream why;
+        why.setf(std::ios::fixed);
+        why.precision(3);
+        why << "the object is too small to be turned by two hands: links l" << held_link << " ("
+            << object.link_lengths[held_link - 1] << " m) and l" << rotation.joint << " ("
+            << object.link_lengths[rotation.joint - 1] << " m) put the two grasps at best " << closest
+            << " m apart during the turn, and the grippers need " << scene.grasp.min_separation << " m";
+        infeasible.reason = why.str();
+        result.infeasible.push_back(std::move(infeasible));
+        if (!options.all_infeasible) break;
+        before = step.absolute_after.size() == before.size() ? step.absolute_after
+                                                             : articulated::apply_rotation(before, rotation);
+        continue;
+      }
+    }
+    // A link the jaws cannot take: narrower than closed, or wider than open less 2 mm of play.
+    const auto jaw_failure = [&](const Arm& arm, const std::string& role, std::size_t link,
+                                 const LinkGrasp& grasp) -> std::optional<ArmFailure> {
+      const double width = scene.links.width;
+      std::ostringstream detail;
+      detail.precision(4);
+      if (width < arm.jaw_closed) {
+        detail << "link " << width << " m, closed jaws " << arm.jaw_closed << " m";
+        return ArmFailure{arm.name, role, link, WaypointKind::grasp, 0, grasp.position, grasp.heading_deg,
+                          FailureReason::too_narrow, detail.str()};
+      }
+      if (width > arm.jaw_open - 0.002) {
+        detail << "link " << width << " m, open jaws " << arm.jaw_open << " m";
+        return ArmFailure{arm.name, role, link, WaypointKind::grasp, 0, grasp.position, grasp.heading_deg,
+                          FailureReason::too_wide, detail.str()};
+      }
+      return std::nullopt;
+    };
     for (std::size_t holder = 0; holder < 2; ++holder) {
       const std::size_t rotator = 1 - holder;
-      HoldTarget hold{arms[holder].name, held_link, held_link > 0, {}, current[holder]};
+      HoldTarget hold{arms[holder].name, held_link, held_link > 0, spacing.holder_along, {}, current[holder]};
+      if (held_link > 0) {
+        if (auto failure = jaw_failure(arms[holder], "holding", held_link,
+                                       link_grasp(scene, object, before, held_link, spacing.holder_along))) {
+          infeasible.failures.push_back(std::move(*failure));
+          continue;
+        }
+      }
+      if (auto failure = jaw_failure(arms[rotator], "rotating", rotation.joint,
+                                     link_grasp(scene, object, before, rotation.joint, spacing.rotator_along))) {
+        infeasible.failures.push_back(std::move(*failure));
+        continue;
+      }
       double motion = 0;
       bool hold_ok = true;
       if (held_link > 0) {
-        const LinkGrasp grasp = link_grasp(scene, object, before, held_link);
+        const LinkGrasp grasp = link_grasp(scene, object, before, held_link, spacing.holder_along);
         const ArmPlan plan = best_of_both_yaws(
             arms[holder], current[holder],
             [&](double flip) {
@@ -273,15 +331,24 @@ TargetsResult plan_targets(const std::vector<Arm>& arms, const Scene& scene,
 
       const ArmPlan turn = best_of_both_yaws(
           arms[rotator], current[rotator],
-          [&](double flip) { return rotation_goals(scene, object, before, rotation, flip); }, scene, options.ik,
-          "rotating", rotation.joint);
+          [&](double flip) { return rotation_goals(scene, object, before, rotation, flip, spacing.rotator_along); },
+          scene, options.ik, "rotating", rotation.joint);
       if (!turn.ok) infeasible.failures.push_back(turn.failure);
       if (!hold_ok || !turn.ok) continue;
       motion += turn.motion;
-      if (!best || motion < best->joint_motion)
-        best = StepTargets{
-            s + 1, step.action, rotation, hold, RotateTarget{arms[rotator].name, rotation.joint, turn.waypoints},
-            motion};
+      StepTargets candidate{s + 1,
+                            step.action,
+                            rotation,
+                            hold,
+                            RotateTarget{arms[rotator].name, rotation.joint, spacing.rotator_along, turn.waypoints},
+                            motion};
+      if (options.accept) {
+        if (std::optional<ArmFailure> failure = options.accept(candidate, before)) {
+          infeasible.failures.push_back(std::move(*failure));
+          continue;
+        }
+      }
+      if (!best || motion < best->joint_motion) best = std::move(candidate);
     }
 
     if (best) {

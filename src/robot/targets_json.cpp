@@ -32,7 +32,8 @@ json failure_json(const ArmFailure& failure) {
           {"waypoint_index", failure.waypoint_index},
           {"position", {failure.position.x(), failure.position.y(), failure.position.z()}},
           {"yaw_deg", failure.yaw_deg},
-          {"reason", to_string(failure.reason)}};
+          {"reason", to_string(failure.reason)},
+          {"detail", failure.detail}};
 }
 
 }  // namespace
@@ -72,9 +73,14 @@ std::string write_targets(const TargetsResult& result, const std::string& robot_
           {{"arm", step.holding.arm},
            {"link", link_json(step.holding.link)},
            {"holds", step.holding.holds},
+           {"along", step.holding.along},
            {"pose", pose_json(step.holding.pose)},
            {"joints", joints_json(names_of(step.holding.arm), step.holding.q)}}},
-         {"rotating", {{"arm", step.rotating.arm}, {"link", link_json(step.rotating.link)}, {"waypoints", waypoints}}},
+         {"rotating",
+          {{"arm", step.rotating.arm},
+           {"link", link_json(step.rotating.link)},
+           {"along", step.rotating.along},
+           {"waypoints", waypoints}}},
          {"joint_motion_rad", step.joint_motion}});
   }
   document["feasible"] = result.feasible();
@@ -88,6 +94,7 @@ std::string write_targets(const TargetsResult& result, const std::string& robot_
                                       {"joint", "j" + std::to_string(step.rotation.joint)},
                                       {"direction", step.rotation.direction},
                                       {"angle_deg", step.rotation.angle_deg},
+                                      {"reason", step.reason},
                                       {"failures", failures}});
   }
   return document.dump(2) + "\n";

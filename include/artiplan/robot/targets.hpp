@@ -6,6 +6,7 @@
 // feasible one with the least joint motion wins. See docs/robot.md for the design and the JSON schema.
 
 #include <Eigen/Geometry>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -57,6 +58,7 @@ struct HoldTarget {
   std::string arm;
   std::size_t link = 0;  ///< 1-based l_i held; 0 when the rotated joint is j1 (the still side is the table)
   bool holds = false;    ///< false for j1: the arm stays where it is, out of the way
+  double along = 0.5;    ///< where on the link: fraction of its length from its first joint (0.5: the midpoint)
   GripperPose pose;
   Eigen::VectorXd q;
 };
@@ -64,6 +66,7 @@ struct HoldTarget {
 struct RotateTarget {
   std::string arm;
   std::size_t link = 0;  ///< 1-based l_i: the link right after the rotated joint
+  double along = 0.5;    ///< where on the link: fraction of its length from the rotated joint
   std::vector<Waypoint> waypoints;
 };
 
@@ -76,8 +79,9 @@ struct StepTargets {
   double joint_motion = 0;  ///< rad, summed over both arms and every waypoint (the quantity minimised)
 };
 
-/// Why an arm cannot do its part: the IK verdicts, or a jump in a grasped motion.
-enum class FailureReason { out_of_reach, joint_limits, discontinuity };
+/// Why an arm cannot do its part: the IK verdicts, a jump in a grasped motion, a collision at a waypoint (found by
+/// TargetOptions::accept), or a link its gripper cannot take (narrower than the closed jaws, wider than the open).
+enum class FailureReason { out_of_reach, joint_limits, discontinuity, collision, too_narrow, too_wide };
 const char* to_string(FailureReason reason);
 
 struct ArmFailure {
@@ -89,6 +93,7 @@ struct ArmFailure {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< the target pose that failed (base frame)
   double yaw_deg = 0;
   FailureReason reason = FailureReason::out_of_reach;
+  std::string detail;  ///< more about the reason (the colliding pair, the widths), may be empty
   [[nodiscard]] std::string describe() const;
 };
 
@@ -97,12 +102,17 @@ struct InfeasibleStep {
   articulated::ActionCall action;
   articulated::Rotation rotation;
   std::vector<ArmFailure> failures;  ///< one per arm assignment tried
+  /// When no assignment can work at all, why (e.g. the links too short for two grippers); else empty.
+  std::string reason;
   [[nodiscard]] std::string describe() const;
 };
 
 struct TargetOptions {
   bool all_infeasible = false;  ///< go on past an infeasible step to list every one (else stop at the first)
   IkOptions ik;
+  /// When set, asked about every assignment that the kinematics allow, with the object's absolute orientations
+  /// before the step: a returned reason (e.g. a collision at a waypoint) rejects it, and the other is tried.
+  std::function<std::optional<ArmFailure>(const StepTargets& candidate, const std::vector<double>& before)> accept;
 };
 
 struct TargetsResult {
@@ -121,8 +131,22 @@ struct LinkGrasp {
   Eigen::Vector3d position;
   double heading_deg;
 };
+/// `along` moves the point along the link: the fraction of its length from its first joint (0.5, the midpoint).
 LinkGrasp link_grasp(const Scene& scene, const articulated::ArticulatedObject& object,
-                     const std::vector<double>& absolute, std::size_t link);
+                     const std::vector<double>& absolute, std::size_t link, double along = 0.5);
+
+/// Where two grippers grasp the links on both sides of joint j_`joint` (≥ 2) so that they stay at least
+/// scene.grasp.min_separation apart during `rotation` from `before`: on the midpoints when that is enough, else held
+/// off the midpoints towards the far ends of the links (at most to end_margin from them). Nothing when even that is
+/// not enough: the links are too short for two grippers. (holder along l_{joint-1}, rotator along l_joint).
+struct GraspSpacing {
+  double holder_along = 0.5;
+  double rotator_along = 0.5;
+  double closest = 0;  ///< m, the least distance between the grasp points during the turn
+};
+std::optional<GraspSpacing> space_grasps(const Scene& scene, const articulated::ArticulatedObject& object,
+                                         const std::vector<double>& before, const articulated::Rotation& rotation,
+                                         double* best_closest = nullptr);
 
 /// Plans every step. `object` is the object description's object (the scene's object_base, when given,
 /// replaces its base pose); `initial_absolute` the orientations before the first step.
