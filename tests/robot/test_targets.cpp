@@ -21,7 +21,7 @@ struct Expected {
   double heading_deg;
 };
 Expected expected_link(const Scene& scene, const articulated::ArticulatedObject& object,
-                       const std::vector<double>& absolute, std::size_t link) {
+                       const std::vector<double>& absolute, std::size_t link, double along = 0.5) {
   const articulated::Pose2 base = scene.object_base.value_or(object.base);
   double x = base.x, y = base.y;
   for (std::size_t i = 0; i + 1 < link; ++i) {
@@ -29,8 +29,8 @@ Expected expected_link(const Scene& scene, const articulated::ArticulatedObject&
     y += object.link_lengths[i] * std::sin((base.theta_deg + absolute[i]) * degree);
   }
   const double heading = base.theta_deg + absolute[link - 1];
-  x += object.link_lengths[link - 1] / 2 * std::cos(heading * degree);
-  y += object.link_lengths[link - 1] / 2 * std::sin(heading * degree);
+  x += object.link_lengths[link - 1] * along * std::cos(heading * degree);
+  y += object.link_lengths[link - 1] * along * std::sin(heading * degree);
   const double yaw = scene.table.yaw_deg * degree;
   return {{scene.table.x + std::cos(yaw) * x - std::sin(yaw) * y, scene.table.y + std::sin(yaw) * x + std::cos(yaw) * y,
            scene.table.z + scene.grasp.height},
@@ -46,7 +46,7 @@ double yaw_difference(double a_deg, double b_deg) {
 struct Fixture {
   Scene scene;
   std::vector<Arm> arms = make_arms(testing::baxter(), scene);
-  articulated::ArticulatedObject object{{0.06, 0.06, 0.06, 0.06, 0.06, 0.06, 0.06}, {0.0, -0.2, 90}};
+  articulated::ArticulatedObject object{{0.12, 0.12, 0.12, 0.12, 0.12, 0.12, 0.12}, {0.0, -0.3, 90}};
   std::vector<double> initial = std::vector<double>(7, 0.0);
 
   std::vector<articulated::DecodedStep> steps(const std::vector<articulated::Rotation>& rotations) const {
@@ -91,14 +91,17 @@ TEST(Targets, SevenLinkPlanGraspsMidpointsAndArcsEndWhereTheLinkEndsUp) {
     const KinematicChain& rotating = f.chain_of(step.rotating.arm);
     const KinematicChain& holding = f.chain_of(step.holding.arm);
 
-    // The holder grips the upstream link at its midpoint, along it; for j1 it holds nothing.
+    // The holder grips the upstream link along it, at its midpoint or held off it (away from the turned joint, for
+    // room between the grippers); for j1 it holds nothing.
     if (joint == 1) {
       EXPECT_FALSE(step.holding.holds);
       EXPECT_EQ(step.holding.link, 0u);
     } else {
       EXPECT_TRUE(step.holding.holds);
       EXPECT_EQ(step.holding.link, joint - 1);
-      const Expected held = expected_link(f.scene, f.object, before, joint - 1);
+      EXPECT_GE(step.holding.along, 0.0);
+      EXPECT_LE(step.holding.along, 0.5);
+      const Expected held = expected_link(f.scene, f.object, before, joint - 1, step.holding.along);
       EXPECT_LT((step.holding.pose.position - held.midpoint).norm(), millimetre);
       EXPECT_LT(yaw_difference(step.holding.pose.yaw_deg, held.heading_deg), 0.5);
     }
@@ -111,26 +114,26 @@ TEST(Targets, SevenLinkPlanGraspsMidpointsAndArcsEndWhereTheLinkEndsUp) {
     EXPECT_EQ(waypoints[waypoints.size() - 2].kind, WaypointKind::release);
     EXPECT_EQ(waypoints.back().kind, WaypointKind::retreat);
 
-    const Expected start = expected_link(f.scene, f.object, before, joint);
+    const double along = step.rotating.along;
+    EXPECT_GE(along, 0.5);
+    EXPECT_LE(along, 1.0);
+    const Expected start = expected_link(f.scene, f.object, before, joint, along);
     EXPECT_LT((waypoints[1].pose.position - start.midpoint).norm(), millimetre);
     EXPECT_LT(yaw_difference(waypoints[1].pose.yaw_deg, start.heading_deg), 0.5);
     EXPECT_NEAR(waypoints[0].pose.position.z() - waypoints[1].pose.position.z(), f.scene.grasp.approach_height,
                 millimetre);
 
-    // Every arc waypoint on the circle about the joint; the last one on the link's midpoint after the step.
-    const Eigen::Vector3d pivot = expected_link(f.scene, f.object, before, joint).midpoint -
-                                  f.object.link_lengths[joint - 1] / 2 *
-                                      Eigen::Vector3d(std::cos(start.heading_deg * degree),
-                                                      std::sin(start.heading_deg * degree), 0);
+    // Every arc waypoint on the circle about the joint; the last one on the same point of the link after the step.
+    const Eigen::Vector3d pivot = expected_link(f.scene, f.object, before, joint, 0.0).midpoint;  // the joint
     const Waypoint* last_arc = nullptr;
     for (const Waypoint& waypoint : waypoints)
       if (waypoint.kind == WaypointKind::arc) {
-        EXPECT_NEAR((waypoint.pose.position - pivot).norm(), f.object.link_lengths[joint - 1] / 2, millimetre);
+        EXPECT_NEAR((waypoint.pose.position - pivot).norm(), f.object.link_lengths[joint - 1] * along, millimetre);
         EXPECT_TRUE(waypoint.gripper_closed);
         last_arc = &waypoint;
       }
     ASSERT_NE(last_arc, nullptr);
-    const Expected after = expected_link(f.scene, f.object, steps[s].absolute_after, joint);
+    const Expected after = expected_link(f.scene, f.object, steps[s].absolute_after, joint, along);
     EXPECT_LT((last_arc->pose.position - after.midpoint).norm(), millimetre);
     EXPECT_LT(yaw_difference(last_arc->pose.yaw_deg, after.heading_deg), 0.5);
     // The gripper turned with the link, by the step's angle in its direction.
