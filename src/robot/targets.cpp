@@ -82,7 +82,7 @@ ArmPlan follow_from(const Arm& arm, const Eigen::VectorXd& from, const Eigen::Ve
     const WaypointGoal& goal = goals[i];
     Eigen::VectorXd q;
     if (const std::optional<FailureReason> reason = continue_to(arm, previous, goals[i - 1], goal, scene, ik, q)) {
-      plan.failure = ArmFailure{arm.name, role, link, goal.kind, i, goal.position, goal.yaw_deg, *reason};
+      plan.failure = ArmFailure{arm.name, role, link, goal.kind, i, goal.position, goal.yaw_deg, *reason, {}};
       return plan;
     }
     plan.motion += (q - previous).cwiseAbs().sum();
@@ -134,7 +134,7 @@ ArmPlan follow(const Arm& arm, const Eigen::VectorXd& from, const std::vector<Wa
   const std::vector<Eigen::VectorXd> entries = entry_configurations(arm, from, goals.front(), ik, status);
   ArmPlan best;
   best.failure = ArmFailure{
-      arm.name, role, link, goals.front().kind, 0, goals.front().position, goals.front().yaw_deg, reason_of(status)};
+      arm.name, role, link, goals.front().kind, 0, goals.front().position, goals.front().yaw_deg, reason_of(status), {}};
   for (const Eigen::VectorXd& entry : entries) {
     ArmPlan plan = follow_from(arm, from, entry, goals, scene, ik, role, link);
     if (plan.ok) return plan;
@@ -144,18 +144,23 @@ ArmPlan follow(const Arm& arm, const Eigen::VectorXd& from, const std::vector<Wa
 }
 
 /// A parallel gripper grasps a bar equally well at yaw and yaw + 180°: try both, keep the feasible one with
-/// less motion (or, when neither works, the one that got further, for the report).
+/// less motion first. Returns the feasible ones, least motion first, or, when neither works, the one that got
+/// further, for the report.
 template <typename MakeGoals>
-ArmPlan best_of_both_yaws(const Arm& arm, const Eigen::VectorXd& from, MakeGoals make_goals, const Scene& scene,
-                          const IkOptions& ik, const std::string& role, std::size_t link) {
-  std::optional<ArmPlan> best;
+std::vector<ArmPlan> both_yaws(const Arm& arm, const Eigen::VectorXd& from, MakeGoals make_goals, const Scene& scene,
+                               const IkOptions& ik, const std::string& role, std::size_t link) {
+  std::vector<ArmPlan> feasible;
+  std::optional<ArmPlan> furthest;
   for (const double flip : {0.0, 180.0}) {
     ArmPlan plan = follow(arm, from, make_goals(flip), scene, ik, role, link);
-    const bool better = !best || (plan.ok && (!best->ok || plan.motion < best->motion)) ||
-                        (!plan.ok && !best->ok && plan.progress > best->progress);
-    if (better) best = std::move(plan);
+    if (plan.ok)
+      feasible.push_back(std::move(plan));
+    else if (!furthest || plan.progress > furthest->progress)
+      furthest = std::move(plan);
   }
-  return std::move(*best);
+  if (feasible.empty()) return {std::move(*furthest)};
+  std::stable_sort(feasible.begin(), feasible.end(), [](const ArmPlan& a, const ArmPlan& b) { return a.motion < b.motion; });
+  return feasible;
 }
 
 /// The rotating arm's goals for turning link l_joint about j_joint from `before`.
@@ -308,47 +313,60 @@ TargetsResult plan_targets(const std::vector<Arm>& arms, const Scene& scene,
         infeasible.failures.push_back(std::move(*failure));
         continue;
       }
-      double motion = 0;
-      bool hold_ok = true;
+      // Each arm's feasible grasps (both yaws), combined, least motion first; the first one accepted counts.
+      std::vector<std::pair<HoldTarget, double>> holds;
       if (held_link > 0) {
         const LinkGrasp grasp = link_grasp(scene, object, before, held_link, spacing.holder_along);
-        const ArmPlan plan = best_of_both_yaws(
+        const std::vector<ArmPlan> plans = both_yaws(
             arms[holder], current[holder],
             [&](double flip) {
               return std::vector<WaypointGoal>{{WaypointKind::grasp, true, grasp.position, grasp.heading_deg + flip}};
             },
             scene, options.ik, "holding", held_link);
-        hold_ok = plan.ok;
-        if (plan.ok) {
-          hold.pose = plan.waypoints.front().pose;
-          hold.q = plan.waypoints.front().q;
-          motion += plan.motion;
-        } else {
-          infeasible.failures.push_back(plan.failure);
+        if (!plans.front().ok) {
+          infeasible.failures.push_back(plans.front().failure);
+          continue;
         }
+        for (const ArmPlan& plan : plans) {
+          HoldTarget held = hold;
+          held.pose = plan.waypoints.front().pose;
+          held.q = plan.waypoints.front().q;
+          holds.emplace_back(held, plan.motion);
+        }
+      } else {
+        hold.pose = gripper_pose(arms[holder].chain, hold.q);  // parked where it is
+        holds.emplace_back(hold, 0.0);
       }
-      if (held_link == 0) hold.pose = gripper_pose(arms[holder].chain, hold.q);  // parked where it is
-
-      const ArmPlan turn = best_of_both_yaws(
+      const std::vector<ArmPlan> turns = both_yaws(
           arms[rotator], current[rotator],
           [&](double flip) { return rotation_goals(scene, object, before, rotation, flip, spacing.rotator_along); },
           scene, options.ik, "rotating", rotation.joint);
-      if (!turn.ok) infeasible.failures.push_back(turn.failure);
-      if (!hold_ok || !turn.ok) continue;
-      motion += turn.motion;
-      StepTargets candidate{s + 1,
-                            step.action,
-                            rotation,
-                            hold,
-                            RotateTarget{arms[rotator].name, rotation.joint, spacing.rotator_along, turn.waypoints},
-                            motion};
-      if (options.accept) {
-        if (std::optional<ArmFailure> failure = options.accept(candidate, before)) {
-          infeasible.failures.push_back(std::move(*failure));
-          continue;
-        }
+      if (!turns.front().ok) {
+        infeasible.failures.push_back(turns.front().failure);
+        continue;
       }
-      if (!best || motion < best->joint_motion) best = std::move(candidate);
+      std::vector<StepTargets> candidates;
+      for (const auto& [held, hold_motion] : holds)
+        for (const ArmPlan& turn : turns)
+          candidates.push_back(StepTargets{
+              s + 1, step.action, rotation, held,
+              RotateTarget{arms[rotator].name, rotation.joint, spacing.rotator_along, turn.waypoints},
+              hold_motion + turn.motion});
+      std::stable_sort(candidates.begin(), candidates.end(),
+                       [](const StepTargets& a, const StepTargets& b) { return a.joint_motion < b.joint_motion; });
+      std::optional<ArmFailure> rejected;
+      for (StepTargets& candidate : candidates) {
+        if (options.accept) {
+          if (std::optional<ArmFailure> failure = options.accept(candidate, before)) {
+            if (!rejected) rejected = std::move(failure);
+            continue;
+          }
+        }
+        if (!best || candidate.joint_motion < best->joint_motion) best = std::move(candidate);
+        rejected.reset();
+        break;
+      }
+      if (rejected) infeasible.failures.push_back(std::move(*rejected));
     }
 
     if (best) {
