@@ -68,6 +68,13 @@ foreach(src IN LISTS example_sources)
   target_link_libraries(${name} PRIVATE artiplan::core)
   target_compile_options(${name} PRIVATE ${ARTIPLAN_WARNINGS})
 endforeach()
+# Plans with and without the robot's executability pruner (docs/robot.md).
+if(ARTIPLAN_BUILD_BENCHMARKS AND ARTIPLAN_HAVE_PIPELINE)
+  add_executable(bench_executability robot/bench_executability.cpp)
+  target_link_libraries(bench_executability PRIVATE artiplan::pipeline)
+  target_compile_definitions(bench_executability PRIVATE ARTIPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_options(bench_executability PRIVATE ${ARTIPLAN_WARNINGS})
+endif()
 # The experiment and accuracy tools measure, like the benchmarks: built with them.
 if(ARTIPLAN_BUILD_BENCHMARKS)
   add_subdirectory(experiments)

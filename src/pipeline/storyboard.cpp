@@ -1,5 +1,6 @@
 #include "artiplan/pipeline/storyboard.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -72,7 +73,76 @@ articulated::Point2 midpoint(const articulated::Point2& a, const articulated::Po
   return {(a.x + b.x) / 2, (a.y + b.y) / 2};
 }
 
+/// Convex hull (Andrew's monotone chain), counter-clockwise.
+std::vector<articulated::Point2> hull(std::vector<articulated::Point2> points) {
+  std::sort(points.begin(), points.end(),
+            [](const articulated::Point2& a, const articulated::Point2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  if (points.size() < 3) return points;
+  const auto turn = [](const articulated::Point2& o, const articulated::Point2& a, const articulated::Point2& b) {
+    return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+  };
+  std::vector<articulated::Point2> out(2 * points.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    while (k >= 2 && turn(out[k - 2], out[k - 1], points[i]) <= 0) --k;
+    out[k++] = points[i];
+  }
+  for (std::size_t i = points.size() - 1, lower = k + 1; i > 0; --i) {
+    while (k >= lower && turn(out[k - 2], out[k - 1], points[i - 1]) <= 0) --k;
+    out[k++] = points[i - 1];
+  }
+  out.resize(k - 1);
+  return out;
+}
+
+/// A shape's outline from above: the hull of points on its surface, in the table frame.
+std::vector<articulated::Point2> outline(const robot::PlacedShape& placed, const robot::Scene& scene) {
+  std::vector<Eigen::Vector3d> local;
+  const Eigen::Vector3d& size = placed.shape->size;
+  switch (placed.shape->kind) {
+    case robot::CollisionShape::Kind::box:
+      for (int i = 0; i < 8; ++i)
+        local.emplace_back((i & 1 ? 0.5 : -0.5) * size.x(), (i & 2 ? 0.5 : -0.5) * size.y(), (i & 4 ? 0.5 : -0.5) * size.z());
+      break;
+    case robot::CollisionShape::Kind::cylinder:
+      for (int i = 0; i < 16; ++i) {
+        const double a = 2 * std::numbers::pi * i / 16;
+        for (const double z : {-size.y() / 2, size.y() / 2}) local.emplace_back(size.x() * std::cos(a), size.x() * std::sin(a), z);
+      }
+      break;
+    case robot::CollisionShape::Kind::sphere:
+      for (int i = 0; i < 16; ++i) {
+        const double a = 2 * std::numbers::pi * i / 16;
+        local.emplace_back(size.x() * std::cos(a), size.x() * std::sin(a), 0);
+      }
+      break;
+  }
+  const double yaw = scene.table.yaw_deg * std::numbers::pi / 180;
+  std::vector<articulated::Point2> points;
+  for (const Eigen::Vector3d& p : local) {
+    const Eigen::Vector3d world = placed.pose * p;
+    const double dx = world.x() - scene.table.x, dy = world.y() - scene.table.y;
+    points.push_back({std::cos(yaw) * dx + std::sin(yaw) * dy, -std::sin(yaw) * dx + std::cos(yaw) * dy});
+  }
+  return hull(points);
+}
+
 }  // namespace
+
+void add_arm_footprints(std::vector<StoryboardPanel>& panels, const robot::TargetsResult& targets,
+                        const robot::CollisionChecker& checker, const robot::Scene& scene) {
+  for (std::size_t k = 0; k < targets.steps.size() && k < panels.size(); ++k) {
+    const robot::StepTargets& step = targets.steps[k];
+    for (std::size_t arm = 0; arm < checker.num_arms(); ++arm) {
+      const bool holds = checker.arm(arm).name == step.holding.arm;
+      ArmFootprint footprint{checker.arm(arm).name, holds, {}};
+      const Eigen::VectorXd& q = holds ? step.holding.q : step.rotating.waypoints.at(1).q;  // [1]: the grasp
+      for (const robot::PlacedShape& placed : checker.place_arm(arm, q, true))
+        footprint.outlines.push_back(outline(placed, scene));
+      panels[k].arms.push_back(std::move(footprint));
+    }
+  }
+}
 
 std::vector<StoryboardPanel> plan_panels(const std::vector<double>& initial_absolute,
                                          const std::vector<articulated::DecodedStep>& steps) {
@@ -131,6 +201,23 @@ std::string storyboard_svg(const articulated::ArticulatedObject& object, const s
     if (!goal_absolute.empty())
       polyline(svg, view, articulated::chain_points(object, goal_absolute),
                "stroke=\"#6c6\" stroke-width=\"3\" stroke-dasharray=\"5,4\" opacity=\"0.7\"");
+    // The arms from above, clipped to the panel, under the object.
+    if (!panel.arms.empty()) {
+      svg << "<clipPath id=\"panel" << i << "\"><rect x=\"" << view.origin_x << "\" y=\"" << view.origin_y + title_height
+          << "\" width=\"" << panel_size << "\" height=\"" << panel_size - title_height << "\"/></clipPath>\n<g clip-path=\"url(#panel"
+          << i << ")\">\n";
+      for (const ArmFootprint& arm : panel.arms)
+        for (const std::vector<articulated::Point2>& shape : arm.outlines) {
+          svg << "<polygon fill=\"" << (arm.holds ? "#27c" : "#d22") << "\" fill-opacity=\"0.12\" stroke=\""
+              << (arm.holds ? "#27c" : "#d22") << "\" stroke-opacity=\"0.5\" stroke-width=\"0.8\" points=\"";
+          for (const articulated::Point2& p : shape) {
+            const auto [x, y] = view.map(p);
+            svg << format_number(x) << ',' << format_number(y) << ' ';
+          }
+          svg << "\"/>\n";
+        }
+      svg << "</g>\n";
+    }
     const std::vector<articulated::Point2> points = articulated::chain_points(object, panel.absolute_deg);
     // The hidden link l0: a short stub behind j1 along the base heading.
     const double stub = extent * 0.12;
@@ -152,7 +239,7 @@ std::string storyboard_svg(const articulated::ArticulatedObject& object, const s
   }
   svg << "<text x=\"" << panel_margin << "\" y=\"" << height - 6
       << "\" font-size=\"11\" fill=\"#555\">red ring: joint turned · red dot: turning hand · blue dot: holding hand · "
-         "dashed green: goal</text>\n";
+         "dashed green: goal · shaded: the arms from above at the grasp (blue holds, red turns)</text>\n";
   svg << "</svg>\n";
   return svg.str();
 }

@@ -49,7 +49,8 @@ TEST(CliTargets, WritesTargetsForEveryStep) {
   EXPECT_EQ(first["rotating"]["link"], "l4");
   EXPECT_NE(first["rotating"]["arm"], first["holding"]["arm"]);
 
-  // l4 starts along +y from the base (0.65, -0.2) of the table frame: its midpoint is 3.5 links along.
+  // l4 starts along +y from the base (0.65, -0.3) of the table frame, 3 links of 13 cm along; the grasp is held off
+  // its midpoint (away from j4) to leave room for the holding gripper.
   const nlohmann::json& waypoints = first["rotating"]["waypoints"];
   ASSERT_GE(waypoints.size(), 5u);
   EXPECT_EQ(waypoints[0]["kind"], "pre_grasp");
@@ -58,13 +59,15 @@ TEST(CliTargets, WritesTargetsForEveryStep) {
   EXPECT_EQ(waypoints[1]["gripper"], "closed");
   const auto& grasp = waypoints[1]["pose"]["position"];
   EXPECT_NEAR(grasp[0].get<double>(), 0.65, 1e-3);
-  EXPECT_NEAR(grasp[1].get<double>(), -0.2 + 3.5 * 0.06, 1e-3);
+  const double along = first["rotating"]["along"].get<double>();
+  EXPECT_GT(along, 0.5);
+  EXPECT_NEAR(grasp[1].get<double>(), -0.3 + (3 + along) * 0.13, 1e-3);
   EXPECT_NEAR(grasp[2].get<double>(), -0.155 + 0.015, 1e-3);
-  // After +90° about j4 (at y = -0.2 + 0.18) l4 points along -x: its midpoint is 0.03 m behind the joint.
+  // After +90° about j4 (at y = -0.3 + 0.39) l4 points along -x: the grasp is along·0.13 m behind the joint.
   const auto& end = waypoints[waypoints.size() - 3]["pose"]["position"];
   EXPECT_EQ(waypoints[waypoints.size() - 3]["kind"], "arc");
-  EXPECT_NEAR(end[0].get<double>(), 0.65 - 0.03, 1e-3);
-  EXPECT_NEAR(end[1].get<double>(), -0.2 + 0.18, 1e-3);
+  EXPECT_NEAR(end[0].get<double>(), 0.65 - along * 0.13, 1e-3);
+  EXPECT_NEAR(end[1].get<double>(), -0.3 + 0.39, 1e-3);
   EXPECT_EQ(waypoints.back()["kind"], "retreat");
   const std::string arm = first["rotating"]["arm"];
   for (const auto& [joint, angle] : waypoints[1]["joints"].items()) EXPECT_EQ(joint.rfind(arm + "_", 0), 0u) << joint;

@@ -220,6 +220,14 @@ TEST(Motion, StraightTransitCollidesThePlannedOneDoesNot) {
   const auto verdict = independent::check_trajectory(document, witness);
   EXPECT_FALSE(verdict.collision) << *verdict.collision;
 
+  // The witness is not blind: the straight line it was given instead passes through the link.
+  TrajectoryBuilder straight(f.arms, {world.arms[0].q, world.arms[1].q});
+  straight.move({f.goal(), world.arms[1].q}, {1, "transit", "left", "straight"});
+  const auto straight_verdict = independent::check_trajectory(
+      nlohmann::json::parse(write_trajectory_json(straight.trajectory(), "baxter")), witness);
+  ASSERT_TRUE(straight_verdict.collision);
+  EXPECT_NE(straight_verdict.collision->find("touches l1"), std::string::npos) << *straight_verdict.collision;
+
   // Deterministic for a fixed seed.
   const TransitResult again = plan_transit(f.checker, world, 0, f.goal(), options);
   ASSERT_EQ(again.path.size(), transit.path.size());

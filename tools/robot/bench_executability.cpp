@@ -1,0 +1,153 @@
+// Plans with and without the executability pruner (robot::ExecutabilityTest inside pipeline::configuration_pruner)
+// and reports plan lengths, planning times and whether plan_motions can execute the plan; also the collision
+// checker's rate. Usage: bench_executability [SOURCE_DIR] (default: the source tree it was built from).
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "artiplan/articulated/decoding.hpp"
+#include "artiplan/articulated/encoding.hpp"
+#include "artiplan/articulated/object_file.hpp"
+#include "artiplan/pddl/parser.hpp"
+#include "artiplan/pipeline/collision.hpp"
+#include "artiplan/robot/executability.hpp"
+#include "artiplan/robot/motion.hpp"
+#include "artiplan/search/search.hpp"
+#include "artiplan/task/grounder.hpp"
+
+namespace {
+
+using namespace artiplan;
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+struct Case {
+  std::string name;
+  articulated::ArticulatedObject object;
+  robot::Scene scene;
+  std::vector<int> initial, goal;  // absolute orientations in steps of 90°
+};
+
+struct Outcome {
+  bool solved = false;
+  std::size_t length = 0;
+  double planning_seconds = 0;
+  bool executable = false;
+  double motion_seconds = 0;
+  std::string why;
+};
+
+Outcome run(const Case& c, const pddl::Domain& domain, const std::vector<robot::Arm>& arms,
+            const robot::CollisionGeometry& geometry, bool executability) {
+  Outcome outcome;
+  articulated::ProblemSpec spec;
+  spec.joints = c.object.num_links();
+  spec.initial_steps = c.initial;
+  spec.goal_steps = c.goal;
+  const std::string text = articulated::encode_problem(articulated::Model::conditional, spec);
+  const pddl::Problem problem = pddl::load_problem_string(text, domain, c.name);
+  const task::Task task = task::ground(domain, problem);
+  articulated::ArticulatedObject placed = c.object;
+  robot::ExecutabilityTest test(arms, c.scene, geometry, placed);
+  search::SearchOptions options;
+  options.limits.time_seconds = 60;
+  options.pruner = pipeline::configuration_pruner(
+      task, articulated::Model::conditional, c.object.num_links(), [&](const std::vector<double>& absolute) {
+        if (pipeline::self_colliding(placed, absolute, 0.02)) return false;
+        return !executability || test(absolute);
+      });
+  const auto started = Clock::now();
+  const search::SearchResult result = search::solve(task, options);
+  outcome.planning_seconds = seconds_since(started);
+  if (result.status != search::Status::solved) {
+    outcome.why = std::string("no plan: ") + search::to_string(result.status);
+    return outcome;
+  }
+  outcome.solved = true;
+  outcome.length = result.plan.size();
+  std::vector<articulated::ActionCall> calls;
+  for (task::OperatorId id : result.plan) {
+    const task::OperatorView op = task.op(id);
+    calls.push_back({std::string(op.name), {op.arguments.begin(), op.arguments.end()}});
+  }
+  const articulated::DecodedProblem decoded = articulated::decode_problem(domain, problem);
+  const std::vector<articulated::DecodedStep> steps = articulated::decode_plan(decoded, calls);
+  const auto motion_started = Clock::now();
+  const robot::MotionResult motions =
+      robot::plan_motions(arms, c.scene, geometry, c.object, decoded.initial_absolute, steps);
+  outcome.motion_seconds = seconds_since(motion_started);
+  outcome.executable = motions.ok();
+  if (!motions.ok()) {
+    outcome.why = motions.describe_failures();
+    if (const std::size_t newline = outcome.why.find('\n'); newline != std::string::npos) outcome.why.resize(newline);
+    if (outcome.why.size() > 110) outcome.why = outcome.why.substr(0, 107) + "...";
+  }
+  return outcome;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::filesystem::path root = argc > 1 ? argv[1] : ARTIPLAN_SOURCE_DIR;
+  const pddl::Domain domain =
+      pddl::load_domain((root / "domains" / articulated::domain_path(articulated::Model::conditional)).string());
+  const robot::RobotModel model = robot::RobotModel::from_file((root / "robots/baxter.urdf").string());
+  const robot::CollisionGeometry geometry =
+      robot::load_collision_geometry((root / "robots/baxter_collision.json").string());
+
+  std::vector<Case> cases;
+  {
+    Case demo{"demo (7 x 20 cm)", articulated::load_object_description((root / "data/demo/object.json").string()).object,
+              robot::load_scene((root / "data/demo/scene.json").string()), {1, 1, 1, 1, 1, 1, 0}, {1, 1, 1, 0, 3, 3, 3}};
+    cases.push_back(demo);
+  }
+  robot::Scene front;  // three 20 cm links 0.6 m in front of the robot
+  const articulated::ArticulatedObject three{{0.2, 0.2, 0.2}, {-0.05, -0.35, 90}};
+  std::mt19937_64 random(7);
+  for (int k = 0; k < 6; ++k) {
+    Case c{"three links #" + std::to_string(k + 1), three, front, {}, {}};
+    for (int j = 0; j < 3; ++j) {
+      c.initial.push_back(static_cast<int>(random() % 4));
+      c.goal.push_back(static_cast<int>(random() % 4));
+    }
+    cases.push_back(c);
+  }
+
+  std::printf("| case | pruner | plan length | planning (s) | executable | motions (s) | why not |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  for (const Case& c : cases) {
+    const std::vector<robot::Arm> arms = robot::make_arms(model, c.scene);
+    for (const bool executability : {false, true}) {
+      const Outcome o = run(c, domain, arms, geometry, executability);
+      std::printf("| %s | %s | %s | %.3f | %s | %.2f | %s |\n", c.name.c_str(),
+                  executability ? "self-collision + executability" : "self-collision", 
+                  o.solved ? std::to_string(o.length).c_str() : "-", o.planning_seconds,
+                  o.solved ? (o.executable ? "yes" : "no") : "-", o.motion_seconds, o.why.c_str());
+      std::fflush(stdout);
+    }
+  }
+
+  // The checker's rate on random configurations of both arms over the demo scene.
+  const Case& demo = cases.front();
+  const std::vector<robot::Arm> arms = robot::make_arms(model, demo.scene);
+  const robot::CollisionChecker checker(geometry, arms, demo.scene, demo.object);
+  std::vector<robot::WorldState> states;
+  for (const Eigen::VectorXd& q : robot::spread_configurations(arms[0].chain, 2000, 11)) {
+    robot::WorldState state;
+    state.arms = {{q, false, 0}, {arms[1].start, false, 0}};
+    state.absolute_deg = {90, 90, 90, 90, 90, 90, 0};
+    states.push_back(state);
+  }
+  std::size_t colliding = 0;
+  const auto started = Clock::now();
+  for (int repeat = 0; repeat < 5; ++repeat)
+    for (const robot::WorldState& state : states) colliding += checker.check(state) ? 1 : 0;
+  const double elapsed = seconds_since(started);
+  std::printf("\ncollision checks: %zu states in %.3f s = %.0f checks/s (%.0f %% of random left-arm states collide)\n",
+              states.size() * 5, elapsed, static_cast<double>(states.size() * 5) / elapsed,
+              100.0 * static_cast<double>(colliding) / static_cast<double>(states.size() * 5));
+  return 0;
+}
