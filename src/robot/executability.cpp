@@ -37,6 +37,25 @@ std::optional<std::size_t> ExecutabilityTest::blocked_joint(const std::vector<do
     return found->second;
   }
   std::optional<std::size_t> blocked;
+  if (options_.mode == ExecutabilityOptions::Mode::every_link) {
+    for (std::size_t link = 1; link <= object_.num_links() && !blocked; ++link) {
+      bool possible = false;
+      for (std::size_t arm = 0; arm < 2 && !possible; ++arm) {
+        const std::optional<Eigen::VectorXd> q = grasp(arm, link_grasp(scene_, object_, absolute_deg, link));
+        if (!q) continue;
+        WorldState world;
+        world.absolute_deg = absolute_deg;
+        world.arms.resize(2);
+        world.arms[arm] = {*q, true, link};
+        world.arms[1 - arm] = {arms_[1 - arm].start, false, 0};
+        possible = !checker_->check(world);
+      }
+      if (!possible) blocked = link;
+    }
+    if (blocked) ++statistics_.rejected;
+    configurations_.emplace(std::move(key), blocked);
+    return blocked;
+  }
   for (std::size_t joint = 1; joint <= object_.num_links() && !blocked; ++joint) {
     // The grasp points as a rotation from here would place them (held off the midpoints if they are too close).
     double along_held = 0.5, along_turned = 0.5;

@@ -40,8 +40,13 @@ struct Outcome {
   std::string why;
 };
 
+enum class Pruner { self_collision, every_link, every_joint };
+const char* name_of(Pruner p) {
+  return p == Pruner::self_collision ? "self-collision" : p == Pruner::every_link ? "+ every link graspable" : "+ every joint turnable";
+}
+
 Outcome run(const Case& c, const pddl::Domain& domain, const std::vector<robot::Arm>& arms,
-            const robot::CollisionGeometry& geometry, bool executability) {
+            const robot::CollisionGeometry& geometry, Pruner pruner) {
   Outcome outcome;
   articulated::ProblemSpec spec;
   spec.joints = c.object.num_links();
@@ -51,7 +56,17 @@ Outcome run(const Case& c, const pddl::Domain& domain, const std::vector<robot::
   const pddl::Problem problem = pddl::load_problem_string(text, domain, c.name);
   const task::Task task = task::ground(domain, problem);
   articulated::ArticulatedObject placed = c.object;
-  robot::ExecutabilityTest test(arms, c.scene, geometry, placed);
+  robot::ExecutabilityOptions test_options;
+  test_options.mode = pruner == Pruner::every_link ? robot::ExecutabilityOptions::Mode::every_link
+                                                   : robot::ExecutabilityOptions::Mode::every_joint;
+  robot::ExecutabilityTest test(arms, c.scene, geometry, placed, test_options);
+  const bool executability = pruner != Pruner::self_collision;
+  std::vector<double> initial;
+  for (int k : c.initial) initial.push_back(90.0 * k);
+  if (executability && !test(initial)) {
+    outcome.why = "the initial configuration is rejected (blocked: " + std::to_string(*test.blocked_joint(initial)) + ")";
+    return outcome;
+  }
   search::SearchOptions options;
   options.limits.time_seconds = 60;
   options.pruner = pipeline::configuration_pruner(
@@ -107,23 +122,27 @@ int main(int argc, char** argv) {
   robot::Scene front;  // three 20 cm links 0.6 m in front of the robot
   const articulated::ArticulatedObject three{{0.2, 0.2, 0.2}, {-0.05, -0.35, 90}};
   std::mt19937_64 random(7);
-  for (int k = 0; k < 6; ++k) {
-    Case c{"three links #" + std::to_string(k + 1), three, front, {}, {}};
+  const auto lies_flat = [&](const std::vector<int>& steps) {
+    std::vector<double> absolute;
+    for (int k : steps) absolute.push_back(90.0 * k);
+    return !pipeline::self_colliding(three, absolute, 0.02);
+  };
+  while (cases.size() < 9) {
+    Case c{"three links #" + std::to_string(cases.size()), three, front, {}, {}};
     for (int j = 0; j < 3; ++j) {
       c.initial.push_back(static_cast<int>(random() % 4));
       c.goal.push_back(static_cast<int>(random() % 4));
     }
-    cases.push_back(c);
+    if (c.initial != c.goal && lies_flat(c.initial) && lies_flat(c.goal)) cases.push_back(c);
   }
 
   std::printf("| case | pruner | plan length | planning (s) | executable | motions (s) | why not |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
   for (const Case& c : cases) {
     const std::vector<robot::Arm> arms = robot::make_arms(model, c.scene);
-    for (const bool executability : {false, true}) {
-      const Outcome o = run(c, domain, arms, geometry, executability);
-      std::printf("| %s | %s | %s | %.3f | %s | %.2f | %s |\n", c.name.c_str(),
-                  executability ? "self-collision + executability" : "self-collision", 
+    for (const Pruner pruner : {Pruner::self_collision, Pruner::every_link, Pruner::every_joint}) {
+      const Outcome o = run(c, domain, arms, geometry, pruner);
+      std::printf("| %s | %s | %s | %.3f | %s | %.2f | %s |\n", c.name.c_str(), name_of(pruner),
                   o.solved ? std::to_string(o.length).c_str() : "-", o.planning_seconds,
                   o.solved ? (o.executable ? "yes" : "no") : "-", o.motion_seconds, o.why.c_str());
       std::fflush(stdout);

@@ -21,6 +21,12 @@
 namespace artiplan::robot {
 
 struct ExecutabilityOptions {
+  /// every_joint: every joint j_i has an assignment with both grasps (l_{i-1}, l_i) reachable and free of
+  /// collisions together (the arms against each other too). every_link: every link can be grasped by some arm
+  /// alone, free of collisions with the table, the body and the object (the other arm at its start) — weaker,
+  /// prunes fewer configurations, leaves conflicts between the arms to plan_motions.
+  enum class Mode { every_joint, every_link };
+  Mode mode = Mode::every_joint;
   IkOptions ik = [] {
     IkOptions options;
     options.restarts = 12;  // a reachable top-down grasp is found in the first few; more only slows refusals
@@ -43,7 +49,8 @@ class ExecutabilityTest {
                     articulated::ArticulatedObject object, ExecutabilityOptions options = {});
   /// Whether every joint of the object, in absolute orientations `absolute_deg`, could be turned.
   bool operator()(const std::vector<double>& absolute_deg);
-  /// The first joint that no assignment can turn in this configuration (1-based), or nothing.
+  /// The first joint that no assignment can turn in this configuration (1-based; in every_link mode the first link
+  /// no arm can grasp), or nothing.
   std::optional<std::size_t> blocked_joint(const std::vector<double>& absolute_deg);
   [[nodiscard]] const ExecutabilityStatistics& statistics() const { return statistics_; }
 
