@@ -252,6 +252,7 @@ MotionResult plan_motions(const std::vector<Arm>& arms, const Scene& scene, cons
   result.statistics.targets_seconds = seconds_since(targets_started);
 
   StepPlanner planner(arms, scene, checker, options, result, initial_absolute);
+  const std::uint64_t checks_before_motions = checker.checks();
   const auto motions_started = Clock::now();
   if (planner.start()) {
     for (const StepTargets& step : result.targets.steps) {
@@ -263,6 +264,7 @@ MotionResult plan_motions(const std::vector<Arm>& arms, const Scene& scene, cons
   }
   result.statistics.collision_seconds = seconds_since(motions_started);
   result.statistics.collision_checks = checker.checks();
+  result.statistics.motion_checks = checker.checks() - checks_before_motions;
   result.trajectory = planner.trajectory();
   return result;
 }

@@ -149,6 +149,35 @@ int main(int argc, char** argv) {
     }
   }
 
+  // Motion planning per step on the executable plan of the robot tests (tests/robot/test_motion.cpp).
+  {
+    const std::vector<robot::Arm> arms = robot::make_arms(model, front);
+    std::vector<articulated::DecodedStep> steps;
+    std::vector<double> absolute{0, 0, 0};
+    for (const articulated::Rotation& rotation :
+         std::vector<articulated::Rotation>{{3, 1, 90}, {2, -1, 90}, {1, 1, 90}, {3, -1, 90}}) {
+      absolute = articulated::apply_rotation(absolute, rotation);
+      articulated::DecodedStep step;
+      step.rotation = rotation;
+      step.absolute_after = absolute;
+      steps.push_back(step);
+    }
+    const auto started = Clock::now();
+    const robot::MotionResult result = robot::plan_motions(arms, front, geometry, three, {0, 0, 0}, steps);
+    const double total = seconds_since(started);
+    std::printf("\nthree-link test plan: %s, %zu steps, targets %.3f s, motions %.3f s (total %.3f s), %zu transits "
+                "(%zu planned by RRT-Connect), %llu collision checks (%.0f checks/s in the motion phase), trajectory "
+                "%.1f s, %zu knots\n",
+                result.ok() ? "executable" : "NOT executable", result.targets.steps.size(),
+                result.statistics.targets_seconds, result.statistics.collision_seconds, total,
+                result.statistics.transits, result.statistics.planned_transits,
+                static_cast<unsigned long long>(result.statistics.collision_checks),
+                static_cast<double>(result.statistics.motion_checks) / result.statistics.collision_seconds,
+                result.trajectory.duration(), result.trajectory.points.size());
+    for (std::size_t k = 0; k < result.statistics.step_seconds.size(); ++k)
+      std::printf("  step %zu: motions planned and checked in %.3f s\n", k + 1, result.statistics.step_seconds[k]);
+  }
+
   // The checker's rate on random configurations of both arms over the demo scene.
   const Case& demo = cases.front();
   const std::vector<robot::Arm> arms = robot::make_arms(model, demo.scene);

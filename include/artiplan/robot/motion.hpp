@@ -39,7 +39,8 @@ struct MotionFailure {
 struct MotionStatistics {
   std::size_t transits = 0;          ///< free transits made
   std::size_t planned_transits = 0;  ///< of which the straight line collided and RRT-Connect planned one
-  std::uint64_t collision_checks = 0;
+  std::uint64_t collision_checks = 0;  ///< states checked, waypoint checks of plan_targets included
+  std::uint64_t motion_checks = 0;     ///< of which in the motion phase (segments, transits)
   double collision_seconds = 0;           ///< time spent in motion checks and transit planning
   std::vector<double> step_seconds;       ///< per step: targets excluded, motions and their checks
   double targets_seconds = 0;             ///< plan_targets with its waypoint collision checks
