@@ -82,7 +82,7 @@ ArmPlan follow_from(const Arm& arm, const Eigen::VectorXd& from, const Eigen::Ve
     const WaypointGoal& goal = goals[i];
     Eigen::VectorXd q;
     if (const std::optional<FailureReason> reason = continue_to(arm, previous, goals[i - 1], goal, scene, ik, q)) {
-      plan.failure = ArmFailure{arm.name, role, link, goal.kind, i, goal.position, goal.yaw_deg, *reason};
+      plan.failure = ArmFailure{arm.name, role, link, goal.kind, i, goal.position, goal.yaw_deg, *reason, {}};
       return plan;
     }
     plan.motion += (q - previous).cwiseAbs().sum();
@@ -134,7 +134,7 @@ ArmPlan follow(const Arm& arm, const Eigen::VectorXd& from, const std::vector<Wa
   const std::vector<Eigen::VectorXd> entries = entry_configurations(arm, from, goals.front(), ik, status);
   ArmPlan best;
   best.failure = ArmFailure{
-      arm.name, role, link, goals.front().kind, 0, goals.front().position, goals.front().yaw_deg, reason_of(status)};
+      arm.name, role, link, goals.front().kind, 0, goals.front().position, goals.front().yaw_deg, reason_of(status), {}};
   for (const Eigen::VectorXd& entry : entries) {
     ArmPlan plan = follow_from(arm, from, entry, goals, scene, ik, role, link);
     if (plan.ok) return plan;
@@ -144,26 +144,31 @@ ArmPlan follow(const Arm& arm, const Eigen::VectorXd& from, const std::vector<Wa
 }
 
 /// A parallel gripper grasps a bar equally well at yaw and yaw + 180°: try both, keep the feasible one with
-/// less motion (or, when neither works, the one that got further, for the report).
+/// less motion first. Returns the feasible ones, least motion first, or, when neither works, the one that got
+/// further, for the report.
 template <typename MakeGoals>
-ArmPlan best_of_both_yaws(const Arm& arm, const Eigen::VectorXd& from, MakeGoals make_goals, const Scene& scene,
-                          const IkOptions& ik, const std::string& role, std::size_t link) {
-  std::optional<ArmPlan> best;
+std::vector<ArmPlan> both_yaws(const Arm& arm, const Eigen::VectorXd& from, MakeGoals make_goals, const Scene& scene,
+                               const IkOptions& ik, const std::string& role, std::size_t link) {
+  std::vector<ArmPlan> feasible;
+  std::optional<ArmPlan> furthest;
   for (const double flip : {0.0, 180.0}) {
     ArmPlan plan = follow(arm, from, make_goals(flip), scene, ik, role, link);
-    const bool better = !best || (plan.ok && (!best->ok || plan.motion < best->motion)) ||
-                        (!plan.ok && !best->ok && plan.progress > best->progress);
-    if (better) best = std::move(plan);
+    if (plan.ok)
+      feasible.push_back(std::move(plan));
+    else if (!furthest || plan.progress > furthest->progress)
+      furthest = std::move(plan);
   }
-  return std::move(*best);
+  if (feasible.empty()) return {std::move(*furthest)};
+  std::stable_sort(feasible.begin(), feasible.end(), [](const ArmPlan& a, const ArmPlan& b) { return a.motion < b.motion; });
+  return feasible;
 }
 
 /// The rotating arm's goals for turning link l_joint about j_joint from `before`.
 std::vector<WaypointGoal> rotation_goals(const Scene& scene, const articulated::ArticulatedObject& object,
                                          const std::vector<double>& before, const articulated::Rotation& rotation,
-                                         double flip) {
+                                         double flip, double along) {
   const std::size_t link = rotation.joint;
-  const LinkGrasp start = link_grasp(scene, object, before, link);
+  const LinkGrasp start = link_grasp(scene, object, before, link, along);
   const Eigen::Vector3d up(0, 0, scene.grasp.approach_height);
   const double yaw0 = start.heading_deg + flip;
   std::vector<WaypointGoal> goals;
@@ -176,7 +181,7 @@ std::vector<WaypointGoal> rotation_goals(const Scene& scene, const articulated::
   for (std::size_t k = 1; k <= arcs; ++k) {
     articulated::Rotation part = rotation;
     part.angle_deg = rotation.angle_deg * static_cast<double>(k) / static_cast<double>(arcs);
-    last = link_grasp(scene, object, articulated::apply_rotation(before, part), link).position;
+    last = link_grasp(scene, object, articulated::apply_rotation(before, part), link, along).position;
     last_yaw = yaw0 + rotation.direction * part.angle_deg;  // unwrapped: the gripper turns with the link
     goals.push_back({WaypointKind::arc, true, last, last_yaw});
   }
@@ -208,13 +213,19 @@ std::string ArmFailure::describe() const {
   text << arm << " arm " << role << " l" << link << ": " << to_string(waypoint);
   if (waypoint == WaypointKind::arc) text << " waypoint " << waypoint_index;
   text << " at " << format_position(position) << " yaw " << yaw_deg << " deg: " << to_string(reason);
+  if (!detail.empty()) text << " (" << detail << ")";
   return text.str();
 }
 
 std::string InfeasibleStep::describe() const {
   std::ostringstream text;
   text << "step " << index << " " << format_call(action) << " (j" << rotation.joint << " "
-       << (rotation.direction > 0 ? "+" : "-") << rotation.angle_deg << " deg): no arm assignment reaches it";
+       << (rotation.direction > 0 ? "+" : "-") << rotation.angle_deg << " deg): ";
+  if (!reason.empty()) {
+    text << reason;
+    return text.str();
+  }
+  text << "no arm assignment reaches it";
   for (const ArmFailure& failure : failures) text << "; " << failure.describe();
   return text.str();
 }
@@ -246,42 +257,116 @@ TargetsResult plan_targets(const std::vector<Arm>& arms, const Scene& scene,
     const std::size_t held_link = rotation.joint - 1;  // 0: the still side is the table itself
 
     std::optional<StepTargets> best;
-    InfeasibleStep infeasible{s + 1, step.action, rotation, {}};
+    InfeasibleStep infeasible{s + 1, step.action, rotation, {}, {}};
+    // Two grippers next to one joint need room: off the midpoints if necessary, else the step cannot be done.
+    GraspSpacing spacing;
+    if (held_link > 0) {
+      double closest = 0;
+      if (const std::optional<GraspSpacing> found = space_grasps(scene, object, before, rotation, &closest)) {
+        spacing = *found;
+      } else {
+        std::ostringstream why;
+        why.setf(std::ios::fixed);
+        why.precision(3);
+        why << "the object is too small to be turned by two hands: links l" << held_link << " ("
+            << object.link_lengths[held_link - 1] << " m) and l" << rotation.joint << " ("
+            << object.link_lengths[rotation.joint - 1] << " m) put the two grasps at best " << closest
+            << " m apart during the turn, and the grippers need " << scene.grasp.min_separation << " m";
+        infeasible.reason = why.str();
+        result.infeasible.push_back(std::move(infeasible));
+        if (!options.all_infeasible) break;
+        before = step.absolute_after.size() == before.size() ? step.absolute_after
+                                                             : articulated::apply_rotation(before, rotation);
+        continue;
+      }
+    }
+    // A link the jaws cannot take: narrower than closed, or wider than open less 2 mm of play.
+    const auto jaw_failure = [&](const Arm& arm, const std::string& role, std::size_t link,
+                                 const LinkGrasp& grasp) -> std::optional<ArmFailure> {
+      const double width = scene.links.width;
+      std::ostringstream detail;
+      detail.precision(4);
+      if (width < arm.jaw_closed) {
+        detail << "link " << width << " m, closed jaws " << arm.jaw_closed << " m";
+        return ArmFailure{arm.name, role, link, WaypointKind::grasp, 0, grasp.position, grasp.heading_deg,
+                          FailureReason::too_narrow, detail.str()};
+      }
+      if (width > arm.jaw_open - 0.002) {
+        detail << "link " << width << " m, open jaws " << arm.jaw_open << " m";
+        return ArmFailure{arm.name, role, link, WaypointKind::grasp, 0, grasp.position, grasp.heading_deg,
+                          FailureReason::too_wide, detail.str()};
+      }
+      return std::nullopt;
+    };
     for (std::size_t holder = 0; holder < 2; ++holder) {
       const std::size_t rotator = 1 - holder;
-      HoldTarget hold{arms[holder].name, held_link, held_link > 0, {}, current[holder]};
-      double motion = 0;
-      bool hold_ok = true;
+      HoldTarget hold{arms[holder].name, held_link, held_link > 0, spacing.holder_along, {}, current[holder]};
       if (held_link > 0) {
-        const LinkGrasp grasp = link_grasp(scene, object, before, held_link);
-        const ArmPlan plan = best_of_both_yaws(
+        if (auto failure = jaw_failure(arms[holder], "holding", held_link,
+                                       link_grasp(scene, object, before, held_link, spacing.holder_along))) {
+          infeasible.failures.push_back(std::move(*failure));
+          continue;
+        }
+      }
+      if (auto failure = jaw_failure(arms[rotator], "rotating", rotation.joint,
+                                     link_grasp(scene, object, before, rotation.joint, spacing.rotator_along))) {
+        infeasible.failures.push_back(std::move(*failure));
+        continue;
+      }
+      // Each arm's feasible grasps (both yaws), combined, least motion first; the first one accepted counts.
+      std::vector<std::pair<HoldTarget, double>> holds;
+      if (held_link > 0) {
+        const LinkGrasp grasp = link_grasp(scene, object, before, held_link, spacing.holder_along);
+        const std::vector<ArmPlan> plans = both_yaws(
             arms[holder], current[holder],
             [&](double flip) {
               return std::vector<WaypointGoal>{{WaypointKind::grasp, true, grasp.position, grasp.heading_deg + flip}};
             },
             scene, options.ik, "holding", held_link);
-        hold_ok = plan.ok;
-        if (plan.ok) {
-          hold.pose = plan.waypoints.front().pose;
-          hold.q = plan.waypoints.front().q;
-          motion += plan.motion;
-        } else {
-          infeasible.failures.push_back(plan.failure);
+        if (!plans.front().ok) {
+          infeasible.failures.push_back(plans.front().failure);
+          continue;
         }
+        for (const ArmPlan& plan : plans) {
+          HoldTarget held = hold;
+          held.pose = plan.waypoints.front().pose;
+          held.q = plan.waypoints.front().q;
+          holds.emplace_back(held, plan.motion);
+        }
+      } else {
+        hold.pose = gripper_pose(arms[holder].chain, hold.q);  // parked where it is
+        holds.emplace_back(hold, 0.0);
       }
-      if (held_link == 0) hold.pose = gripper_pose(arms[holder].chain, hold.q);  // parked where it is
-
-      const ArmPlan turn = best_of_both_yaws(
+      const std::vector<ArmPlan> turns = both_yaws(
           arms[rotator], current[rotator],
-          [&](double flip) { return rotation_goals(scene, object, before, rotation, flip); }, scene, options.ik,
-          "rotating", rotation.joint);
-      if (!turn.ok) infeasible.failures.push_back(turn.failure);
-      if (!hold_ok || !turn.ok) continue;
-      motion += turn.motion;
-      if (!best || motion < best->joint_motion)
-        best = StepTargets{
-            s + 1, step.action, rotation, hold, RotateTarget{arms[rotator].name, rotation.joint, turn.waypoints},
-            motion};
+          [&](double flip) { return rotation_goals(scene, object, before, rotation, flip, spacing.rotator_along); },
+          scene, options.ik, "rotating", rotation.joint);
+      if (!turns.front().ok) {
+        infeasible.failures.push_back(turns.front().failure);
+        continue;
+      }
+      std::vector<StepTargets> candidates;
+      for (const auto& [held, hold_motion] : holds)
+        for (const ArmPlan& turn : turns)
+          candidates.push_back(StepTargets{
+              s + 1, step.action, rotation, held,
+              RotateTarget{arms[rotator].name, rotation.joint, spacing.rotator_along, turn.waypoints},
+              hold_motion + turn.motion});
+      std::stable_sort(candidates.begin(), candidates.end(),
+                       [](const StepTargets& a, const StepTargets& b) { return a.joint_motion < b.joint_motion; });
+      std::optional<ArmFailure> rejected;
+      for (StepTargets& candidate : candidates) {
+        if (options.accept) {
+          if (std::optional<ArmFailure> failure = options.accept(candidate, before)) {
+            if (!rejected) rejected = std::move(failure);
+            continue;
+          }
+        }
+        if (!best || candidate.joint_motion < best->joint_motion) best = std::move(candidate);
+        rejected.reset();
+        break;
+      }
+      if (rejected) infeasible.failures.push_back(std::move(*rejected));
     }
 
     if (best) {
