@@ -430,7 +430,7 @@ Outcome best_first_agenda(const EngineInput& in, std::vector<std::vector<Conditi
 }
 
 // A task whose whole state space is at most this many states is searched breadth-first in one go: optimal.
-constexpr double small_state_space = 1 << 17;
+constexpr double small_state_space = 1 << 15;
 // States of one stage's breadth-first search before it gives up (then: best-first over the agenda), and the
 // memory they may take: a stage that needs more is not "cheap", and the best-first search should get the time.
 constexpr std::size_t stage_memory_bytes = std::size_t{16} << 20;
