@@ -138,12 +138,12 @@ TEST_P(QuirksCorpus, BehavesAsItsCommentsSay) {
   ASSERT_TRUE(problem) << problem_diagnostics.format();
   if (!problem_expected.solvable) return;
 
-  const Plan plan = plan_files(domain_path.string(), problem_path.string());
-  ASSERT_TRUE(plan.solved()) << plan.message;
-  plan::Plan steps;
-  for (const PlanStep& step : plan.steps) steps.push_back(plan::PlanStep{step.action, step.arguments, {}});
-  const plan::ValidationResult validation = plan::validate(*domain, *problem, steps);
-  EXPECT_TRUE(validation.valid) << validation.summary() << "\n" << plan.to_ipc();
+  Planner planner = Planner::from_files(domain_path.string(), problem_path.string());
+  const Outcome outcome = planner.solve();
+  ASSERT_TRUE(outcome.solved()) << outcome.message;
+  // The validator on the corpus's own parse of the files, independent of the planner's.
+  const plan::ValidationResult validation = plan::validate(*domain, *problem, outcome.plan);
+  EXPECT_TRUE(validation.valid) << validation.summary() << "\n" << outcome.to_ipc();
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, QuirksCorpus, ::testing::ValuesIn(corpus_cases()),

@@ -1,6 +1,5 @@
 #pragma once
 // Reading articulated-object problems and plans back into physical terms.
-// (Interface agreed between modules; the articulated module may add to it but not change what is here.)
 
 #include <string>
 #include <vector>
@@ -18,7 +17,7 @@ struct DecodedProblem {
   std::vector<double> initial_absolute;  ///< degrees, l1..ln
   std::vector<double> goal_absolute;     ///< degrees, l1..ln (a joint the goal leaves free keeps its initial value)
 
-  // ---- additions by the articulated module: the problem's object names, so that plans can be read back.
+  // The problem's object names, so that plans can be read back.
   // Left empty (a hand-made DecodedProblem), the generator's names l0..ln, j1..jn, d0, dδ, ... are assumed.
   std::vector<std::string> link_names;   ///< l0 (the hidden link) .. ln
   std::vector<std::string> joint_names;  ///< j1 .. jn
@@ -48,7 +47,6 @@ std::vector<DecodedStep> decode_plan(const DecodedProblem& problem, const std::v
 std::size_t optimal_plan_length(const std::vector<double>& initial_absolute, const std::vector<double>& goal_absolute,
                                 int granularity_deg);
 
-// ---- additions by the articulated module -------------------------------------------------------
 
 /// The configuration a planner state describes: `atoms` are ground atoms as printed, "(angle-joint d90 j1)"
 /// (other atoms are ignored). Returns the absolute orientations of l1..ln in degrees; throws

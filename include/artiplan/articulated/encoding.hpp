@@ -1,6 +1,5 @@
 #pragma once
 // Writing articulated-object problems in the paper's two PDDL models.
-// (Interface agreed between modules; the articulated module may add to it but not change what is here.)
 
 #include <cstddef>
 #include <string>
@@ -28,7 +27,6 @@ std::string encode_problem(Model model, const ProblemSpec& spec);
 /// Path of the bundled domain file of `model`, relative to the domains/ directory.
 std::string domain_path(Model model);
 
-// ---- additions by the articulated module -------------------------------------------------------
 
 /// Name of the angle object for `degrees` in generated problems: "d0", "d90", ...
 std::string angle_object_name(int degrees);

@@ -1,6 +1,5 @@
 #pragma once
 // Random articulated-object problems for benchmarks and tests, reproducible from a seed on every platform.
-// (Added by the articulated module.)
 
 #include <cstdint>
 #include <optional>

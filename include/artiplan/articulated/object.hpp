@@ -2,7 +2,6 @@
 // An articulated object on the table: a chain of links l1..ln joined by revolute joints j1..jn, joint j_i
 // between l_{i-1} and l_i. l0 is the paper's hidden link: the fixed reference frame on the table, so j1 is
 // the joint that fixes the chain's first link to that frame (Capitanelli et al. 2017, Sec. 4.1, Fig. 4).
-// (Interface agreed between modules; the articulated module may add to it but not change what is here.)
 
 #include <cstddef>
 #include <vector>

@@ -1,6 +1,5 @@
 #pragma once
 // The object description file (JSON), shared by perception, the robot module and the CLI.
-// (Interface agreed between modules; the articulated module may add to it but not change what is here.)
 
 #include <string>
 #include <vector>

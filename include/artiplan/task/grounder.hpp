@@ -1,6 +1,5 @@
 #pragma once
 // From the lifted AST to a grounded Task: normalise, ground by relaxed reachability, find mutex groups.
-// (Interface agreed between modules; the task module may add to it but not change what is here.)
 
 #include <cstddef>
 #include <functional>
@@ -13,7 +12,6 @@ namespace artiplan::task {
 
 struct GroundingOptions {
   bool find_mutex_groups = true;  ///< off: every fact is a binary variable
-  // --- additions by the task module
   /// Keep one of several operators whose preconditions, effects and cost are identical (they differ only
   /// in their arguments, e.g. the two link orders of one rotation); either is a valid plan step.
   bool merge_duplicate_operators = true;
@@ -40,7 +38,6 @@ struct GroundingStatistics {
   std::size_t static_facts = 0;              ///< true static facts, evaluated away
   std::size_t pruned_operators = 0;          ///< operators dropped as never applicable
   std::size_t mutex_groups = 0;              ///< variables with more than one fact
-  // --- additions by the task module
   std::size_t duplicate_operators = 0;       ///< operators merged into an identical one (see GroundingOptions)
   std::size_t compiled_disjunctions = 0;     ///< disjunctions compiled into derived predicates
   std::size_t invariant_candidates = 0;      ///< invariant candidates checked by the mutex analysis
