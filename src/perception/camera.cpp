@@ -7,73 +7,21 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "json_fields.hpp"
+
 namespace artiplan::perception {
 namespace {
 
 using nlohmann::json;
+using FieldReader = JsonFields;
 
 constexpr double kPi = 3.14159265358979323846;
-double radians(double degrees) { return degrees * kPi / 180.0; }
-double degrees(double radians) { return radians * 180.0 / kPi; }
-
-// Reads fields of one JSON object, naming the file and the field's path in every error.
-class FieldReader {
- public:
-  FieldReader(const json& object, std::string source, std::string path)
-      : object_(object), source_(std::move(source)), path_(std::move(path)) {
-    if (!object_.is_object()) fail(path_.empty() ? "the top level" : path_, "must be a JSON object");
-  }
-
-  [[nodiscard]] bool has(const std::string& key) const { return object_.contains(key); }
-  [[nodiscard]] std::string path_of(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
-
-  [[nodiscard]] const json& at(const std::string& key) const {
-    if (!has(key)) fail(path_of(key), "is missing");
-    return object_.at(key);
-  }
-
-  [[nodiscard]] double number(const std::string& key) const {
-    const json& value = at(key);
-    if (!value.is_number()) fail(path_of(key), "must be a number");
-    const double result = value.get<double>();
-    if (!std::isfinite(result)) fail(path_of(key), "must be finite");
-    return result;
-  }
-  [[nodiscard]] double positive(const std::string& key) const {
-    const double value = number(key);
-    if (value <= 0) fail(path_of(key), "must be positive");
-    return value;
-  }
-  [[nodiscard]] double number_or(const std::string& key, double fallback) const {
-    return has(key) ? number(key) : fallback;
-  }
-  [[nodiscard]] int positive_integer(const std::string& key) const {
-    const json& value = at(key);
-    if (!value.is_number_integer() || value.get<long long>() <= 0 || value.get<long long>() > 100000)
-      fail(path_of(key), "must be a positive integer");
-    return value.get<int>();
-  }
-  [[nodiscard]] cv::Vec3d vector3(const std::string& key) const {
-    const json& value = at(key);
-    if (!value.is_array() || value.size() != 3) fail(path_of(key), "must be an array of 3 numbers");
-    cv::Vec3d result;
-    for (int i = 0; i < 3; ++i) {
-      if (!value[i].is_number()) fail(path_of(key), "must be an array of 3 numbers");
-      result[i] = value[i].get<double>();
-    }
-    return result;
-  }
-  [[nodiscard]] FieldReader object(const std::string& key) const { return {at(key), source_, path_of(key)}; }
-
-  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-    throw std::invalid_argument(source_ + ": camera field '" + field + "' " + what);
-  }
-
- private:
-  const json& object_;
-  std::string source_;
-  std::string path_;
-};
+double radians(double degrees) {
+  return degrees * kPi / 180.0;
+}
+double degrees(double radians) {
+  return radians * 180.0 / kPi;
+}
 
 CameraPose parse_pose(const FieldReader& pose, bool& from_reference_tag, double& reference_tag_size) {
   from_reference_tag = false;
@@ -96,11 +44,13 @@ CameraPose parse_pose(const FieldReader& pose, bool& from_reference_tag, double&
     }
   }
   if (has_position) {
-    if (!pose.has("roll_pitch_yaw_deg")) pose.fail(pose.path_of("roll_pitch_yaw_deg"), "is missing (needed with 'position')");
+    if (!pose.has("roll_pitch_yaw_deg"))
+      pose.fail(pose.path_of("roll_pitch_yaw_deg"), "is missing (needed with 'position')");
     const cv::Vec3d rpy = pose.vector3("roll_pitch_yaw_deg");
     return from_roll_pitch_yaw(pose.vector3("position"), rpy[0], rpy[1], rpy[2]);
   }
-  pose.fail(pose.path_of("look_at"), "is missing: give 'look_at', 'position' + 'roll_pitch_yaw_deg' or 'from_reference_tag'");
+  pose.fail(pose.path_of("look_at"),
+            "is missing: give 'look_at', 'position' + 'roll_pitch_yaw_deg' or 'from_reference_tag'");
 }
 
 }  // namespace
@@ -194,10 +144,18 @@ CameraDescription parse_camera_description(const std::string& json_text, const s
       pose.fail("pose.from_reference_tag", "must be true when no 'look_at' or 'position' is given");
     camera.pose_from_reference_tag = true;
     if (pose.has("reference_tag_size_m")) camera.reference_tag_size_m = pose.positive("reference_tag_size_m");
-    return camera;
+  } else {
+    camera.pose = parse_pose(pose, from_reference, camera.reference_tag_size_m);
+    camera.pose_from_reference_tag = from_reference;
   }
-  camera.pose = parse_pose(pose, from_reference, camera.reference_tag_size_m);
-  camera.pose_from_reference_tag = from_reference;
+  if (pose.has("reference_tags")) {
+    camera.reference_tags = read_placed_tags(pose, "reference_tags", camera.reference_tag_size_m);
+    try {
+      check_placed_tags(camera.reference_tags, "ids");
+    } catch (const std::invalid_argument& e) {
+      pose.fail("pose.reference_tags", std::string("must not repeat a tag id (") + e.what() + ")");
+    }
+  }
   return camera;
 }
 
@@ -216,8 +174,11 @@ std::string write_camera_description(const CameraDescription& camera) {
   document["height"] = camera.height;
   document["intrinsics"] = {{"fx", camera.fx}, {"fy", camera.fy}, {"cx", camera.cx}, {"cy", camera.cy}};
   if (camera.has_distortion())
-    document["distortion"] = {{"k1", camera.distortion[0]}, {"k2", camera.distortion[1]}, {"p1", camera.distortion[2]},
-                              {"p2", camera.distortion[3]}, {"k3", camera.distortion[4]}};
+    document["distortion"] = {{"k1", camera.distortion[0]},
+                              {"k2", camera.distortion[1]},
+                              {"p1", camera.distortion[2]},
+                              {"p2", camera.distortion[3]},
+                              {"k3", camera.distortion[4]}};
   json pose = json::object();
   if (camera.pose) {
     const cv::Matx33d r = camera.pose->rotation.t();  // table from camera
@@ -231,6 +192,15 @@ std::string write_camera_description(const CameraDescription& camera) {
   if (camera.pose_from_reference_tag) {
     pose["from_reference_tag"] = true;
     if (camera.reference_tag_size_m > 0) pose["reference_tag_size_m"] = camera.reference_tag_size_m;
+  }
+  if (!camera.reference_tags.empty()) {
+    json tags = json::array();
+    for (const PlacedTag& tag : camera.reference_tags) {
+      json entry = {{"id", tag.id}, {"x", tag.x_m}, {"y", tag.y_m}, {"theta_deg", tag.theta_deg}};
+      if (tag.size_m > 0) entry["size_m"] = tag.size_m;
+      tags.push_back(entry);
+    }
+    pose["reference_tags"] = tags;
   }
   document["pose"] = pose;
   return document.dump(2) + "\n";

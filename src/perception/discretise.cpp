@@ -9,12 +9,13 @@ namespace {
 
 int steps_per_turn(int granularity_deg) {
   if (granularity_deg <= 0 || 360 % granularity_deg != 0)
-    throw std::invalid_argument("granularity " + std::to_string(granularity_deg) +
-                                " is not a positive divisor of 360");
+    throw std::invalid_argument("granularity " + std::to_string(granularity_deg) + " is not a positive divisor of 360");
   return 360 / granularity_deg;
 }
 
-int wrap_steps(long long steps, int turn) { return static_cast<int>(((steps % turn) + turn) % turn); }
+int wrap_steps(long long steps, int turn) {
+  return static_cast<int>(((steps % turn) + turn) % turn);
+}
 
 }  // namespace
 

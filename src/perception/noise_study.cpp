@@ -33,8 +33,7 @@ class Normal {
 ReadingErrorRates reading_error_rates(std::size_t links, int granularity_deg, double sigma_deg, int trials,
                                       std::uint64_t seed) {
   if (links == 0 || trials <= 0) throw std::invalid_argument("the study needs links and trials");
-  if (granularity_deg <= 0 || 360 % granularity_deg != 0)
-    throw std::invalid_argument("granularity must divide 360");
+  if (granularity_deg <= 0 || 360 % granularity_deg != 0) throw std::invalid_argument("granularity must divide 360");
   const int turn = 360 / granularity_deg;
   Normal noise(seed);
   int wrong_conditional = 0, wrong_basic = 0, wrong_forward = 0;

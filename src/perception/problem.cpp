@@ -33,8 +33,9 @@ articulated::ProblemSpec problem_spec(const Perception& initial, const std::vect
   spec.granularity_deg = initial.granularity_deg;
   spec.initial_steps = initial.configuration_steps;
   spec.goal_steps = goal_absolute_steps;
-  spec.header_comment = "initial state perceived from AprilTags (" + std::string(articulated::to_string(initial.model)) +
-                        " model reading)\n" + format_link_table(initial);
+  spec.header_comment = "initial state perceived from AprilTags (" +
+                        std::string(articulated::to_string(initial.model)) + " model reading)\n" +
+                        format_link_table(initial);
   for (const Issue& issue : initial.issues) spec.header_comment += "warning: " + issue.message + "\n";
   return spec;
 }

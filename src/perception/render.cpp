@@ -2,13 +2,13 @@
 
 #include <cmath>
 #include <limits>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
-#include <opencv2/calib3d.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
+#include "artiplan/perception/table_frame.hpp"
 #include "artiplan/perception/tag_detector.hpp"
 
 namespace artiplan::perception {
@@ -48,23 +48,49 @@ TexturedSquare textured(const SceneTag& tag, const std::string& family, const Ta
   return square;
 }
 
-// Unit-free ray directions (camera frame, z = 1) for each sample of one image row.
+// OpenCV's lens model (k1, k2, p1, p2, k3) from ideal to distorted normalised coordinates, with its Jacobian.
+cv::Vec2d distort(const std::array<double, 5>& d, const cv::Vec2d& p, cv::Matx22d* jacobian = nullptr) {
+  const double x = p[0], y = p[1], r2 = x * x + y * y;
+  const double radial = 1 + r2 * (d[0] + r2 * (d[1] + r2 * d[4]));
+  const double slope = d[0] + r2 * (2 * d[1] + 3 * r2 * d[4]);  // d(radial)/d(r2)
+  if (jacobian)
+    *jacobian = cv::Matx22d(
+        radial + 2 * x * x * slope + 2 * d[2] * y + 6 * d[3] * x, 2 * x * y * slope + 2 * d[2] * x + 2 * d[3] * y,
+        2 * x * y * slope + 2 * d[2] * x + 2 * d[3] * y, radial + 2 * y * y * slope + 6 * d[2] * y + 2 * d[3] * x);
+  return {x * radial + 2 * d[2] * x * y + d[3] * (r2 + 2 * x * x),
+          y * radial + d[2] * (r2 + 2 * y * y) + 2 * d[3] * x * y};
+}
+
+// The ideal normalised point that the lens maps onto `distorted`, by Newton's method on the forward model (exact
+// to 1e-12, unlike a few fixed-point steps); nullopt where the model folds over (no ray reaches that pixel).
+std::optional<cv::Vec2d> undistort_exactly(const std::array<double, 5>& d, const cv::Vec2d& distorted) {
+  cv::Vec2d p = distorted;
+  for (int iteration = 0; iteration < 50; ++iteration) {
+    cv::Matx22d j;
+    const cv::Vec2d error = distort(d, p, &j) - distorted;
+    if (cv::norm(error) < 1e-13) return cv::determinant(j) > 0 ? std::optional<cv::Vec2d>(p) : std::nullopt;
+    if (cv::determinant(j) <= 1e-9) return std::nullopt;
+    p -= j.inv() * error;
+  }
+  return std::nullopt;
+}
+
+// Ray directions (camera frame, z = 1) for each sample of one image row; NaN where no ray reaches the sample.
 void row_rays(const CameraDescription& camera, int row, int samples, std::vector<cv::Point2d>& rays) {
   rays.clear();
+  const bool distorted = camera.has_distortion();
   for (int sy = 0; sy < samples; ++sy)
     for (int x = 0; x < camera.width; ++x)
       for (int sx = 0; sx < samples; ++sx) {
         const double u = x + (sx + 0.5) / samples - 0.5, v = row + (sy + 0.5) / samples - 0.5;
-        rays.emplace_back(u, v);
+        const cv::Vec2d normalised((u - camera.cx) / camera.fx, (v - camera.cy) / camera.fy);
+        if (!distorted) {
+          rays.emplace_back(normalised[0], normalised[1]);
+          continue;
+        }
+        const auto ideal = undistort_exactly(camera.distortion, normalised);
+        rays.emplace_back(ideal ? (*ideal)[0] : std::nan(""), ideal ? (*ideal)[1] : std::nan(""));
       }
-  if (camera.has_distortion()) {
-    std::vector<cv::Point2d> undistorted;
-    cv::undistortPoints(rays, undistorted, cv::Mat(camera.camera_matrix()),
-                        cv::Mat(1, 5, CV_64F, const_cast<double*>(camera.distortion.data())));
-    rays.swap(undistorted);
-  } else {
-    for (cv::Point2d& p : rays) p = {(p.x - camera.cx) / camera.fx, (p.y - camera.cy) / camera.fy};
-  }
 }
 
 class Shader {
@@ -173,6 +199,34 @@ Scene make_scene(const articulated::ObjectDescription& object, const std::vector
   return scene;
 }
 
+void add_placed_tags(Scene& scene, const std::vector<PlacedTag>& tags, const articulated::Pose2& where) {
+  const double h = where.theta_deg * kPi / 180, c = std::cos(h), s = std::sin(h);
+  for (const PlacedTag& placed : tags) {
+    SceneTag tag;
+    tag.id = placed.id;
+    tag.size_m = placed.size_m;
+    tag.pose = {where.x + c * placed.x_m - s * placed.y_m, where.y + s * placed.x_m + c * placed.y_m,
+                where.theta_deg + placed.theta_deg};
+    scene.tags.insert(scene.tags.begin(), tag);
+  }
+}
+
+Scene make_scene(const articulated::ObjectDescription& object, const std::vector<double>& absolute_deg,
+                 const CameraDescription& camera) {
+  articulated::ObjectDescription without_reference = object;
+  without_reference.reference_tag_id = -1;
+  Scene scene = make_scene(without_reference, absolute_deg);
+  add_placed_tags(scene, reference_layout(camera, object.reference_tag_id, object.tag_size_m));
+  return scene;
+}
+
+Scene board_scene(const TagBoard& board, const articulated::Pose2& where) {
+  Scene scene;
+  scene.tag_family = board.tag_family;
+  add_placed_tags(scene, board.tags, where);
+  return scene;
+}
+
 cv::Mat render_scene(const Scene& scene, const CameraDescription& camera, const RenderOptions& options) {
   if (!camera.pose) throw std::invalid_argument("the camera '" + camera.name + "' has no pose to render from");
   if (camera.width <= 0 || camera.height <= 0) throw std::invalid_argument("the camera has no image size");
@@ -193,7 +247,9 @@ cv::Mat render_scene(const Scene& scene, const CameraDescription& camera, const 
     for (int sy = 0; sy < samples; ++sy)
       for (int x = 0; x < camera.width; ++x)
         for (int sx = 0; sx < samples; ++sx, ++k)
-          out[x] += weight * shader.shade(origin, to_table * cv::Vec3d(rays[k].x, rays[k].y, 1.0));
+          out[x] +=
+              weight * (std::isnan(rays[k].x) ? options.floor_grey
+                                              : shader.shade(origin, to_table * cv::Vec3d(rays[k].x, rays[k].y, 1.0)));
   }
   radiance *= options.brightness;
   if (options.blur_sigma_px > 0) cv::GaussianBlur(radiance, radiance, cv::Size(0, 0), options.blur_sigma_px);

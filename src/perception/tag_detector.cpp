@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <stdexcept>
-
 #include <opencv2/imgproc.hpp>
+#include <stdexcept>
 
 extern "C" {
 #include <apriltag/apriltag.h>
@@ -64,8 +63,7 @@ const std::vector<std::string>& supported_tag_families() {
 
 TagFamilyInfo tag_family_info(const std::string& family) {
   const FamilyHandle handle(family);
-  return {family, handle.family->total_width, handle.family->width_at_border,
-          static_cast<int>(handle.family->ncodes)};
+  return {family, handle.family->total_width, handle.family->width_at_border, static_cast<int>(handle.family->ncodes)};
 }
 
 cv::Mat tag_image(const std::string& family, int id) {

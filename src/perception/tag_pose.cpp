@@ -2,10 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <opencv2/calib3d.hpp>
 #include <stdexcept>
 #include <vector>
-
-#include <opencv2/calib3d.hpp>
 
 namespace artiplan::perception {
 namespace {
@@ -72,8 +71,9 @@ std::array<cv::Point2d, 4> undistorted_corners(const TagDetection& detection, co
   if (!camera.has_distortion()) return detection.corners;
   std::vector<cv::Point2d> in(detection.corners.begin(), detection.corners.end()), out;
   const cv::Mat k(camera.camera_matrix());
+  // OpenCV's default of 5 fixed-point iterations leaves pixels of error near the image corners at k1 = 0.3.
   cv::undistortPoints(in, out, k, cv::Mat(1, 5, CV_64F, const_cast<double*>(camera.distortion.data())), cv::noArray(),
-                      k);
+                      k, cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-10));
   return {out[0], out[1], out[2], out[3]};
 }
 
@@ -104,6 +104,57 @@ TagPose3 estimate_tag_pose3(const TagDetection& detection, const CameraDescripti
   return pose;
 }
 
+std::vector<TagPose3> tag_pose_solutions(const TagDetection& detection, const CameraDescription& camera,
+                                         double tag_size_m) {
+  const auto object = tag_object_corners(tag_size_m);
+  const auto image = undistorted_corners(detection, camera);
+  const std::vector<cv::Point3d> object_points(object.begin(), object.end());
+  const std::vector<cv::Point2d> image_points(image.begin(), image.end());
+  std::vector<cv::Mat> rvecs, tvecs;
+  std::vector<TagPose3> solutions;
+  try {
+    cv::solvePnPGeneric(object_points, image_points, cv::Mat(camera.camera_matrix()), cv::noArray(), rvecs, tvecs,
+                        false, cv::SOLVEPNP_IPPE_SQUARE);
+  } catch (const cv::Exception&) {
+    return solutions;  // degenerate corners
+  }
+  for (std::size_t i = 0; i < rvecs.size(); ++i) {
+    cv::Mat rotation;
+    cv::Rodrigues(rvecs[i], rotation);
+    TagPose3 pose;
+    pose.rotation = cv::Matx33d(rotation);
+    pose.translation = cv::Vec3d(tvecs[i].at<double>(0), tvecs[i].at<double>(1), tvecs[i].at<double>(2));
+    if (!(pose.translation[2] > 0)) continue;
+    pose.reprojection_px = rms_reprojection(object, image, pose.rotation, pose.translation, camera);
+    solutions.push_back(pose);
+  }
+  std::sort(solutions.begin(), solutions.end(),
+            [](const TagPose3& a, const TagPose3& b) { return a.reprojection_px < b.reprojection_px; });
+  return solutions;
+}
+
+cv::Vec3d table_normal_in_camera(const TagPose3& pose) {
+  return -cv::Vec3d(pose.rotation(0, 2), pose.rotation(1, 2), pose.rotation(2, 2));
+}
+
+CameraPose camera_pose_from_placed_tag(const TagPose3& seen, const PlacedTag& placed) {
+  const double t = placed.theta_deg * kPi / 180, c = std::cos(t), s = std::sin(t);
+  const cv::Matx33d table_from_tag(c, s, 0, s, -c, 0, 0, 0, -1);  // columns: tag x, tag y (drawn down), tag z
+  CameraPose pose;
+  pose.rotation = seen.rotation * table_from_tag.t();
+  pose.translation = seen.translation - pose.rotation * cv::Vec3d(placed.x_m, placed.y_m, 0);
+  return pose;
+}
+
+std::array<cv::Point3d, 4> placed_tag_corners(const PlacedTag& tag) {
+  const double t = tag.theta_deg * kPi / 180, c = std::cos(t), s = std::sin(t), h = tag.size_m / 2;
+  const double local[4][2] = {{-h, -h}, {h, -h}, {h, h}, {-h, h}};
+  std::array<cv::Point3d, 4> corners;
+  for (int i = 0; i < 4; ++i)
+    corners[i] = {tag.x_m + c * local[i][0] - s * local[i][1], tag.y_m + s * local[i][0] + c * local[i][1], 0};
+  return corners;
+}
+
 CameraPose camera_pose_from_reference_tag(const TagPose3& reference) {
   // table axes in tag axes: x = x, y = -y, z = -z
   const cv::Matx33d flip(1, 0, 0, 0, -1, 0, 0, 0, -1);
@@ -120,8 +171,8 @@ TablePlaneTag locate_on_table(const TagDetection& detection, const CameraDescrip
   const cv::Matx33d to_table = pose.rotation.t();
   std::array<cv::Vec2d, 4> q;
   for (int i = 0; i < 4; ++i) {
-    const cv::Vec3d ray = to_table * cv::Vec3d((image[i].x - camera.cx) / camera.fx,
-                                               (image[i].y - camera.cy) / camera.fy, 1.0);
+    const cv::Vec3d ray =
+        to_table * cv::Vec3d((image[i].x - camera.cx) / camera.fx, (image[i].y - camera.cy) / camera.fy, 1.0);
     const double s = ray[2] != 0 ? -centre[2] / ray[2] : -1;
     if (!(s > 0))
       throw std::invalid_argument("tag " + std::to_string(detection.id) + ": its corner's ray does not meet the table");

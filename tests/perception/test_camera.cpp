@@ -54,7 +54,8 @@ TEST(CameraFile, ParsesEveryField) {
 TEST(CameraFile, MissingFieldsAreNamed) {
   EXPECT_NE(error_of(without(kValid, R"("width": 640, )")).find("'width' is missing"), std::string::npos);
   EXPECT_NE(error_of(without(kValid, R"("fx": 500, )")).find("'intrinsics.fx' is missing"), std::string::npos);
-  EXPECT_NE(error_of(without(kValid, R"(, "target": [0, 0, 0])")).find("cam.json: camera field 'pose.look_at.target' is missing"),
+  EXPECT_NE(error_of(without(kValid, R"(, "target": [0, 0, 0])"))
+                .find("cam.json: camera field 'pose.look_at.target' is missing"),
             std::string::npos);
   const std::string no_pose = without(kValid, R"(,
   "pose": {"look_at": {"eye": [0, -0.5, 1.0], "target": [0, 0, 0]}})");

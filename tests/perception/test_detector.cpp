@@ -52,8 +52,8 @@ TEST_P(SingleTag, FoundWhereProjected) {
   const double h = 0.03, c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
   const double local[4][2] = {{-h, -h}, {h, -h}, {h, h}, {-h, h}};  // BL, BR, TR, TL seen from above
   for (int i = 0; i < 4; ++i) {
-    const cv::Vec3d p = camera.pose->to_camera(
-        {0.06 + c * local[i][0] - s * local[i][1], 0.02 + s * local[i][0] + c * local[i][1], 0});
+    const cv::Vec3d p =
+        camera.pose->to_camera({0.06 + c * local[i][0] - s * local[i][1], 0.02 + s * local[i][0] + c * local[i][1], 0});
     EXPECT_NEAR(found[0].corners[i].x, camera.fx * p[0] / p[2] + camera.cx, 0.5) << family << " corner " << i;
     EXPECT_NEAR(found[0].corners[i].y, camera.fy * p[1] / p[2] + camera.cy, 0.5) << family << " corner " << i;
   }

@@ -10,7 +10,9 @@
 namespace artiplan::perception {
 namespace {
 
-double angle_error(double a, double b) { return std::abs(std::remainder(a - b, 360.0)); }
+double angle_error(double a, double b) {
+  return std::abs(std::remainder(a - b, 360.0));
+}
 
 Perception read(const std::vector<double>& absolute, int granularity, articulated::Model model,
                 const RenderOptions& render = testing::quick_render()) {
@@ -40,7 +42,8 @@ TEST_P(ReadBack, BothModelsReadTheRenderedConfiguration) {
       EXPECT_EQ(p.links[i].tag_id, 11 + static_cast<int>(i));
     }
     std::vector<int> expected;
-    for (double a : c.absolute) expected.push_back(static_cast<int>(std::lround(a / c.granularity)) % (360 / c.granularity));
+    for (double a : c.absolute)
+      expected.push_back(static_cast<int>(std::lround(a / c.granularity)) % (360 / c.granularity));
     EXPECT_EQ(p.configuration_steps, expected) << articulated::to_string(model);
     EXPECT_EQ(p.absolute.steps, expected);
     EXPECT_EQ(p.relative.steps, relative_steps_from_absolute(expected, c.granularity));

@@ -8,6 +8,7 @@ Command solve_command();
 Command validate_command();
 Command generate_command();
 std::vector<Command> perception_commands();  // render, perceive
+Command calibrate_command();
 Command targets_command();
 Command run_command();
 }  // namespace artiplan::cli

@@ -31,6 +31,9 @@ int main(int argc, char** argv) {
 #ifdef ARTIPLAN_CMD_PERCEPTION
   for (Command& c : perception_commands()) commands.push_back(std::move(c));
 #endif
+#ifdef ARTIPLAN_CMD_CALIBRATE
+  commands.push_back(calibrate_command());
+#endif
 #ifdef ARTIPLAN_CMD_TARGETS
   commands.push_back(targets_command());
 #endif

@@ -3,10 +3,12 @@
 // table frame (given, or found from a reference tag fixed on the table: the paper's hidden link l0).
 
 #include <array>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
-#include <opencv2/core.hpp>
+#include "artiplan/perception/board.hpp"
 
 namespace artiplan::perception {
 
@@ -49,6 +51,10 @@ struct CameraDescription {
   bool pose_from_reference_tag = false;
   /// Edge of the reference tag's black square, metres; 0 means the object's tag size.
   double reference_tag_size_m = 0;
+  /// The tags fixed on the table that define its frame (four corner tags, a board...), at their places in the
+  /// table frame. Empty: the object's reference tag alone, at the origin. A size of 0 means
+  /// `reference_tag_size_m`, or the object's tag size.
+  std::vector<PlacedTag> reference_tags;
 
   [[nodiscard]] cv::Matx33d camera_matrix() const { return {fx, 0, cx, 0, fy, cy, 0, 0, 1}; }
   [[nodiscard]] bool has_distortion() const;

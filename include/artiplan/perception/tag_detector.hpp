@@ -3,10 +3,9 @@
 
 #include <array>
 #include <memory>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 namespace artiplan::perception {
 
@@ -16,9 +15,9 @@ const std::vector<std::string>& supported_tag_families();
 /// Geometry of a family's tags, in cells.
 struct TagFamilyInfo {
   std::string name;
-  int total_width = 0;       ///< cells across the whole tag image
-  int width_at_border = 0;   ///< cells across the detected black square (the "tag size")
-  int code_count = 0;        ///< number of ids
+  int total_width = 0;      ///< cells across the whole tag image
+  int width_at_border = 0;  ///< cells across the detected black square (the "tag size")
+  int code_count = 0;       ///< number of ids
 };
 /// Throws std::invalid_argument naming the family when it is not supported.
 TagFamilyInfo tag_family_info(const std::string& family);
@@ -29,8 +28,8 @@ cv::Mat tag_image(const std::string& family, int id);
 
 struct TagDetection {
   int id = -1;
-  int hamming = 0;               ///< bits corrected
-  double decision_margin = 0;    ///< the detector's confidence (grey levels)
+  int hamming = 0;             ///< bits corrected
+  double decision_margin = 0;  ///< the detector's confidence (grey levels)
   /// Corners in OpenCV pixel coordinates (pixel centres on whole numbers): bottom-left, bottom-right, top-right,
   /// top-left of the tag as drawn, i.e. the tag frame's (-s/2,+s/2), (+s/2,+s/2), (+s/2,-s/2), (-s/2,-s/2).
   std::array<cv::Point2d, 4> corners;
