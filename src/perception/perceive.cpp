@@ -68,9 +68,12 @@ std::string format_link_table(const Perception& perception) {
   out << "granularity " << perception.granularity_deg << " deg; abs_k, rel_k: orientation and joint angle in steps of "
       << perception.granularity_deg << " deg; model " << articulated::to_string(perception.model);
   if (frames) out << "; median of " << perception.frames << " images (seen: images showing the tag, spread: deg)";
-  if (perception.table_frame)
-    out << "; table frame from " << perception.table_frame->reference_ids.size() << " reference and "
-        << perception.table_frame->plane_ids.size() << " link tag(s), fit " << perception.table_frame->rms_px << " px";
+  if (perception.table_frame) {
+    std::snprintf(line, sizeof line, "; table frame from %zu reference and %zu link tag(s), fit %.2f px",
+                  perception.table_frame->reference_ids.size(), perception.table_frame->plane_ids.size(),
+                  perception.table_frame->rms_px);
+    out << line;
+  }
   out << "\n";
   return out.str();
 }

@@ -26,8 +26,8 @@ class PerceptionCli : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
   std::string render(const std::string& angles, const std::string& name, const std::string& extra = "") {
-    const auto r = run_plan_solve("render " + kObject + " --angles " + angles + " --noise 2 --seed 3 --supersampling 2 " +
-                                  extra + " -o '" + path(name) + "'");
+    const auto r = run_plan_solve("render " + kObject + " --angles " + angles +
+                                  " --noise 2 --seed 3 --supersampling 2 " + extra + " -o '" + path(name) + "'");
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return path(name);
   }
@@ -37,8 +37,9 @@ class PerceptionCli : public ::testing::Test {
 TEST_F(PerceptionCli, RenderThenPerceiveWritesTheProblem) {
   const std::string scene = render("0,90,180", "scene.png");
   ASSERT_TRUE(fs::exists(scene));
-  const auto r = run_plan_solve("perceive '" + scene + "' " + kObject +
-                                " --model conditional --granularity 90 --goal-angles 0,0,0 -o '" + path("p.pddl") + "'");
+  const auto r =
+      run_plan_solve("perceive '" + scene + "' " + kObject +
+                     " --model conditional --granularity 90 --goal-angles 0,0,0 -o '" + path("p.pddl") + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("abs_deg"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("l3"), std::string::npos);
@@ -49,8 +50,8 @@ TEST_F(PerceptionCli, RenderThenPerceiveWritesTheProblem) {
 TEST_F(PerceptionCli, ProblemGoesToStandardOutputWithoutOutputFile) {
   const std::string scene = render("0,90,0", "scene.png");
   const std::string goal = render("0,90,180", "goal.png");
-  const auto r = run_plan_solve("perceive '" + scene + "' " + kObject + " --model basic --granularity 90 --goal-image '" +
-                                goal + "'");
+  const auto r = run_plan_solve("perceive '" + scene + "' " + kObject +
+                                " --model basic --granularity 90 --goal-image '" + goal + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("; link"), std::string::npos);
   EXPECT_NE(r.out.find("(define (problem perceived)"), std::string::npos);
@@ -71,7 +72,8 @@ TEST_F(PerceptionCli, BadInputIsExitTwo) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("link l2"), std::string::npos) << r.err;
   // a camera file with a missing field
-  std::ofstream(path("bad_camera.json")) << R"({"width": 320, "height": 240, "intrinsics": {"fx": 300, "fy": 300, "cy": 1},
+  std::ofstream(path("bad_camera.json"))
+      << R"({"width": 320, "height": 240, "intrinsics": {"fx": 300, "fy": 300, "cy": 1},
                                                 "pose": {"position": [0, 0, 1], "roll_pitch_yaw_deg": [180, 0, 0]}})";
   r = run_plan_solve("perceive '" + scene + "' --object '" + kData + "three_links.json' --camera '" +
                      path("bad_camera.json") + "' --granularity 90");
@@ -84,6 +86,24 @@ TEST_F(PerceptionCli, BadInputIsExitTwo) {
   // a granularity that does not divide 360
   r = run_plan_solve("perceive '" + scene + "' " + kObject + " --granularity 7");
   EXPECT_EQ(r.exit_code, 2);
+}
+
+TEST_F(PerceptionCli, SeveralImagesAreFused) {
+  const std::string a = render("0,90,180", "a.png");
+  const std::string b = render("0,90,180", "b.png", "--brightness 0.8");
+  auto r =
+      run_plan_solve("perceive '" + a + "' '" + b + "' " + kObject + " --granularity 90 -o '" + path("p.pddl") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("median of 2 images"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("spread"), std::string::npos) << r.out;
+  // The link moved between the images: refused, named.
+  const std::string moved = render("0,90,160", "moved.png");
+  r = run_plan_solve("perceive '" + a + "' '" + moved + "' " + kObject + " --granularity 90");
+  EXPECT_EQ(r.exit_code, 7) << r.err;
+  EXPECT_NE(r.err.find("link l3 is unstable"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("[unstable-link]"), std::string::npos) << r.err;
+  r = run_plan_solve("perceive '" + a + "' " + kObject + " --granularity 90 --held-links 5");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
 }
 
 TEST_F(PerceptionCli, UnreadableImageIsBadInput) {

@@ -1,10 +1,12 @@
-// perception_accuracy: how well rendered scenes of the paper's 7-link object are read back, and how often the
-// relative (basic) and absolute (conditional) readings are wrong under orientation noise.
+// perception_accuracy: how well rendered scenes of the paper's 7-link object beside a reference tag are read back
+// (camera pose given, and taken from the tags on the table; without and with lens distortion), whether defective
+// scenes are refused, and how often the relative (basic) and absolute (conditional) readings are wrong under
+// orientation noise.
 //
-//   perception_accuracy [--scenes N] [--noise SIGMA] [--blur PX] [--max-tilt DEG] [--seed S] [--trials T]
+//   perception_accuracy [--scenes N] [--granularity DEG] [--max-tilt DEG] [--max-k1 K] [--seed S] [--trials T]
 //                       [--out DIR]
-// Prints markdown tables; with --out also writes accuracy.md, noise_study.md, noise_study.svg and an example
-// scene per granularity there.
+// Prints markdown tables; with --out also writes accuracy.md, noise_study.md, noise_study.svg and example scenes
+// there.
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -13,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -32,11 +35,13 @@ using namespace artiplan::perception;
 constexpr double kPi = 3.14159265358979323846;
 
 struct Settings {
-  int scenes = 30;
-  double noise = 4.0;
-  double blur = 0.6;
+  int scenes = 48;
+  int granularity = 30;
   double max_tilt = 30;
+  double min_distance = 0.9, max_distance = 1.2;
+  double max_k1 = 0.3;
   double slop_deg = 1.0;  // how far a real link sits from its grid angle
+  double reference_size = 0.05;
   std::uint64_t seed = 2017;
   int trials = 20000;
   std::string out;
@@ -52,12 +57,17 @@ std::string format(const char* pattern, double a, double b = 0, double c = 0, do
 
 // ---- scene sampling ---------------------------------------------------------------------------------------------
 
+constexpr int kReferenceId = 0;
+
 struct SampledScene {
-  articulated::ObjectDescription object;
-  CameraDescription camera;
-  std::vector<double> absolute;  // rendered orientations (grid + slop)
-  std::vector<int> steps;        // the grid configuration
-  double tilt = 0;
+  articulated::ObjectDescription object;  // with the reference tag
+  CameraDescription camera;               // pinhole, true pose
+  std::array<double, 5> distortion{};     // applied in the distorted condition
+  std::vector<double> absolute;           // rendered orientations (grid + slop)
+  std::vector<int> steps;                 // the grid configuration
+  RenderOptions render;
+  double tilt = 0, distance = 0;
+  int granularity = 30;
 };
 
 // The four corners of a tag's paper on the table.
@@ -70,19 +80,20 @@ std::vector<cv::Point2f> paper_quad(const SceneTag& tag, double paper) {
   return quad;
 }
 
+double point_segment(cv::Vec2d p, cv::Vec2d a, cv::Vec2d b) {
+  const cv::Vec2d ab = b - a;
+  const double t = std::clamp((p - a).dot(ab) / ab.dot(ab), 0.0, 1.0);
+  return cv::norm(p - (a + t * ab));
+}
+
 double segment_distance(cv::Vec2d p1, cv::Vec2d p2, cv::Vec2d q1, cv::Vec2d q2) {
-  auto point_segment = [](cv::Vec2d p, cv::Vec2d a, cv::Vec2d b) {
-    const cv::Vec2d ab = b - a;
-    const double t = std::clamp((p - a).dot(ab) / ab.dot(ab), 0.0, 1.0);
-    return cv::norm(p - (a + t * ab));
-  };
   return std::min({point_segment(p1, q1, q2), point_segment(p2, q1, q2), point_segment(q1, p1, p2),
                    point_segment(q2, p1, p2)});
 }
 
-// A configuration whose tags do not cover each other, whose non-adjacent links do not cross, and which the camera
-// sees whole; rejection sampling.
-bool acceptable(const Scene& scene, const CameraDescription& camera, double paper) {
+// Tags that do not cover each other, non-adjacent links that do not cross, no bar under a tag that is not its own
+// (the reference tag lies on the bare table), and every tag inside the image with a margin; rejection sampling.
+bool acceptable(const Scene& scene, const CameraDescription& camera, double paper, double reference_paper) {
   const std::size_t n = scene.bars.size();
   std::vector<cv::Vec2d> ends;
   for (const SceneBar& bar : scene.bars) ends.emplace_back(bar.start.x, bar.start.y);
@@ -95,46 +106,51 @@ bool acceptable(const Scene& scene, const CameraDescription& camera, double pape
   for (std::size_t i = 0; i + 1 < n; ++i)  // folded back onto itself
     if (std::abs(std::remainder(scene.bars[i + 1].heading_deg - scene.bars[i].heading_deg, 360.0)) > 150) return false;
   for (std::size_t i = 0; i < scene.tags.size(); ++i) {
-    const auto quad = paper_quad(scene.tags[i], paper);
+    auto paper_of = [&](const SceneTag& tag) { return tag.id == kReferenceId ? reference_paper : paper; };
+    const auto quad = paper_quad(scene.tags[i], paper_of(scene.tags[i]));
     for (std::size_t j = i + 1; j < scene.tags.size(); ++j) {
       std::vector<cv::Point2f> overlap;
-      if (cv::intersectConvexConvex(quad, paper_quad(scene.tags[j], paper), overlap) > 0) return false;
+      if (cv::intersectConvexConvex(quad, paper_quad(scene.tags[j], paper_of(scene.tags[j])), overlap) > 0)
+        return false;
     }
+    if (scene.tags[i].id == kReferenceId)
+      for (std::size_t b = 0; b < n; ++b)
+        if (point_segment({scene.tags[i].pose.x, scene.tags[i].pose.y}, ends[b], ends[b + 1]) <
+            scene.bars[b].width_m / 2 + reference_paper * 0.75)
+          return false;
     for (const cv::Point2f& corner : quad) {
       const cv::Vec3d p = camera.pose->to_camera({corner.x, corner.y, 0});
       if (p[2] <= 0) return false;
       const double u = camera.fx * p[0] / p[2] + camera.cx, v = camera.fy * p[1] / p[2] + camera.cy;
-      if (u < 8 || v < 8 || u > camera.width - 9 || v > camera.height - 9) return false;
+      const double margin = 0.07 * camera.width;  // distortion moves points by up to a few percent of the width
+      if (u < margin || v < margin || u > camera.width - margin || v > camera.height - margin) return false;
     }
   }
   return true;
 }
 
 SampledScene sample_scene(const articulated::ObjectDescription& prototype, const CameraDescription& camera_prototype,
-                          int granularity, const Settings& settings, std::mt19937_64& rng) {
+                          const Settings& settings, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const int turn = 360 / granularity;
+  auto between = [&](double low, double high) { return low + (high - low) * unit(rng); };
+  const int granularity = settings.granularity, turn = 360 / granularity;
   const TagFamilyInfo info = tag_family_info(prototype.tag_family);
   const double paper = prototype.tag_size_m * (info.total_width + 2) / info.width_at_border;
-  for (int attempt = 0; attempt < 100000; ++attempt) {
+  for (int attempt = 0; attempt < 200000; ++attempt) {
     SampledScene s;
     s.object = prototype;
+    s.object.reference_tag_id = kReferenceId;
+    s.granularity = granularity;
     s.camera = camera_prototype;
-    s.tilt = settings.max_tilt * unit(rng);
-    const double azimuth = 2 * kPi * unit(rng), distance = 0.95 + 0.1 * unit(rng);
-    const cv::Vec3d away(std::cos(azimuth), std::sin(azimuth), 0);
-    const double t = s.tilt * kPi / 180;
-    s.camera.pose = look_at(distance * (std::sin(t) * away + cv::Vec3d(0, 0, std::cos(t))), {0, 0, 0}, -away);
+    s.camera.distortion = {0, 0, 0, 0, 0};
     // A random walk on the grid: each joint turns by a random multiple of δ (never folding back).
-    s.steps.clear();
-    s.absolute.clear();
     int heading = static_cast<int>(rng() % static_cast<std::uint64_t>(turn));
     for (std::size_t i = 0; i < prototype.object.num_links(); ++i) {
       if (i > 0) heading = (heading + static_cast<int>(rng() % static_cast<std::uint64_t>(turn))) % turn;
       s.steps.push_back(heading);
       s.absolute.push_back(heading * granularity + settings.slop_deg * (2 * unit(rng) - 1));
     }
-    // Centre the object under the camera's target.
+    // The chain beside the reference tag (the table origin); the camera looks at the middle of both.
     s.object.object.base = {0, 0, 0};
     const auto points = articulated::chain_points(s.object.object, s.absolute);
     double min_x = 1e9, max_x = -1e9, min_y = 1e9, max_y = -1e9;
@@ -142,20 +158,45 @@ SampledScene sample_scene(const articulated::ObjectDescription& prototype, const
       min_x = std::min(min_x, p.x), max_x = std::max(max_x, p.x);
       min_y = std::min(min_y, p.y), max_y = std::max(max_y, p.y);
     }
-    s.object.object.base = {-(min_x + max_x) / 2, -(min_y + max_y) / 2, 0};
-    if (acceptable(make_scene(s.object, s.absolute), s.camera, paper)) return s;
+    const double side = 2 * kPi * unit(rng), away = between(0.12, 0.3);
+    const cv::Vec2d centre(away * std::cos(side), away * std::sin(side));
+    s.object.object.base = {centre[0] - (min_x + max_x) / 2, centre[1] - (min_y + max_y) / 2, 0};
+    const cv::Vec3d target(centre[0] / 2, centre[1] / 2, 0);
+    s.tilt = settings.max_tilt * unit(rng);
+    s.distance = between(settings.min_distance, settings.max_distance);
+    const double azimuth = 2 * kPi * unit(rng);
+    const cv::Vec3d outward(std::cos(azimuth), std::sin(azimuth), 0);
+    const double t = s.tilt * kPi / 180;
+    s.camera.pose = look_at(target + s.distance * (std::sin(t) * outward + cv::Vec3d(0, 0, std::cos(t))), target,
+                            -outward);
+    s.camera.reference_tag_size_m = settings.reference_size;
+    if (!acceptable(make_scene(s.object, s.absolute, settings.reference_size), s.camera, paper,
+                    paper * settings.reference_size / prototype.tag_size_m))
+      continue;
+    const double k1 = settings.max_k1 * (2 * unit(rng) - 1);
+    s.distortion = {k1, -0.3 * k1 * std::abs(k1) * unit(rng), 0.001 * (2 * unit(rng) - 1),
+                    0.001 * (2 * unit(rng) - 1), 0};
+    s.render.noise_sigma = between(1, 6);
+    s.render.blur_sigma_px = between(0.3, 1.0);
+    s.render.brightness = between(0.6, 1.3);
+    s.render.seed = rng();
+    return s;
   }
   throw std::runtime_error("no acceptable scene found");
 }
 
 // ---- the accuracy run -------------------------------------------------------------------------------------------
 
+struct Condition {
+  bool distortion = false;
+  bool from_reference = false;
+};
+
 struct AccuracyRow {
-  int granularity = 0;
-  int scenes = 0, failures = 0, correct_conditional = 0, correct_basic = 0;
-  std::size_t tags_expected = 0, tags_found = 0;
+  Condition condition;
+  int scenes = 0, correct = 0, refused = 0, wrong = 0;
+  int defective = 0, defective_refused = 0;
   std::vector<double> errors;
-  double max_tilt_seen = 0;
 };
 
 double percentile(std::vector<double> values, double q) {
@@ -167,57 +208,161 @@ double percentile(std::vector<double> values, double q) {
   return values[below] + (position - below) * (values[above] - values[below]);
 }
 
-AccuracyRow run_granularity(int granularity, const Settings& settings, const articulated::ObjectDescription& object,
-                            const CameraDescription& camera, std::mt19937_64& rng) {
-  AccuracyRow row;
-  row.granularity = granularity;
+CameraDescription camera_for(const SampledScene& s, const Condition& c) {
+  CameraDescription camera = s.camera;
+  if (c.distortion) camera.distortion = s.distortion;
+  camera.pose_from_reference_tag = c.from_reference;
+  return camera;
+}
+
+PerceptionOptions reading_options(const Settings& settings) {
+  PerceptionOptions options;
+  options.granularity_deg = settings.granularity;
+  options.unknown_tag_is_error = true;
+  return options;
+}
+
+// A readable scene: read, compared with the truth.
+void read_scene(const SampledScene& s, const cv::Mat& image, AccuracyRow& row, const Settings& settings, int index) {
+  ++row.scenes;
+  try {
+    const Perception p = perceive(image, s.object, camera_for(s, row.condition), reading_options(settings));
+    for (std::size_t i = 0; i < s.absolute.size(); ++i)
+      row.errors.push_back(std::abs(std::remainder(p.links[i].absolute_deg - s.absolute[i], 360.0)));
+    (p.configuration_steps == s.steps ? row.correct : row.wrong) += 1;
+  } catch (const PerceptionError& e) {
+    ++row.refused;
+    std::cerr << "scene " << index << " (tilt " << format("%.1f", s.tilt) << ", k1 "
+              << format("%.2f", row.condition.distortion ? s.distortion[0] : 0.0) << "): " << e.what() << "\n";
+  }
+}
+
+// The defects of the scenes, each applied to a sampled scene: they must all be refused.
+const char* const kDefects[] = {"missing tag", "duplicate tag", "unknown id", "halfway angle", "broken chain",
+                                "heavy blur and noise"};
+
+std::optional<std::pair<Scene, RenderOptions>> defective(const SampledScene& s, int defect, double paper,
+                                                          std::mt19937_64& rng) {
+  RenderOptions render = s.render;
+  const double reference_paper = paper * s.camera.reference_tag_size_m / s.object.tag_size_m;
+  Scene scene = make_scene(s.object, s.absolute, s.camera.reference_tag_size_m);
+  auto link_tag = [&](std::size_t link) -> SceneTag& {
+    return *std::find_if(scene.tags.begin(), scene.tags.end(),
+                         [&](const SceneTag& t) { return t.id == s.object.tags[link].tag_id; });
+  };
+  auto place_stray = [&](SceneTag stray) -> bool {  // somewhere free in view
+    std::uniform_real_distribution<double> offset(-0.35, 0.35);
+    for (int attempt = 0; attempt < 2000; ++attempt) {
+      Scene trial = scene;
+      stray.pose = {offset(rng), offset(rng), 360 * (offset(rng) + 0.35) / 0.7};
+      trial.tags.push_back(stray);
+      if (acceptable(trial, s.camera, paper, reference_paper)) {
+        scene = trial;
+        return true;
+      }
+    }
+    return false;
+  };
+  switch (defect) {
+    case 0: scene.tags.erase(scene.tags.begin() + 3); break;
+    case 1:
+      if (!place_stray(link_tag(2))) return std::nullopt;
+      break;
+    case 2: {
+      SceneTag stray = link_tag(0);
+      stray.id = 40;
+      if (!place_stray(stray)) return std::nullopt;
+      break;
+    }
+    case 3: {
+      std::vector<double> halfway = s.absolute;
+      halfway[3] = (s.steps[3] + 0.5) * s.granularity;  // exactly between two grid values
+      scene = make_scene(s.object, halfway, s.camera.reference_tag_size_m);
+      if (!acceptable(scene, s.camera, paper, reference_paper)) return std::nullopt;
+      break;
+    }
+    case 4:
+      for (std::size_t link = 5; link < s.object.object.num_links(); ++link) {
+        scene.bars[link].start.x += 0.06;
+        link_tag(link).pose.x += 0.06;
+      }
+      if (!acceptable(scene, s.camera, paper, reference_paper)) return std::nullopt;
+      break;
+    default:
+      render.blur_sigma_px = 3.5;
+      render.noise_sigma = 30;
+      break;
+  }
+  return std::pair{scene, render};
+}
+
+std::vector<AccuracyRow> run_accuracy(const Settings& settings, const articulated::ObjectDescription& object,
+                                      const CameraDescription& camera, std::mt19937_64& rng) {
+  std::vector<AccuracyRow> rows;
+  for (bool distortion : {false, true})
+    for (bool from_reference : {false, true}) rows.push_back({{distortion, from_reference}});
+  const TagFamilyInfo info = tag_family_info(object.tag_family);
+  const double paper = object.tag_size_m * (info.total_width + 2) / info.width_at_border;
   for (int k = 0; k < settings.scenes; ++k) {
-    const SampledScene s = sample_scene(object, camera, granularity, settings, rng);
-    RenderOptions render;
-    render.noise_sigma = settings.noise;
-    render.blur_sigma_px = settings.blur;
-    render.seed = rng();
-    const cv::Mat image = render_scene(make_scene(s.object, s.absolute), s.camera, render);
-    if (k == 0 && !settings.out.empty())
-      write_png(settings.out + "/example_" + std::to_string(granularity) + ".png", image);
-    ++row.scenes;
-    row.max_tilt_seen = std::max(row.max_tilt_seen, s.tilt);
-    row.tags_expected += s.object.tags.size();
-    PerceptionOptions options;
-    options.granularity_deg = granularity;
-    const std::vector<TagDetection> detections = TagDetector(object.tag_family, options.detector).detect(image);
-    for (const auto& tag : s.object.tags)
-      row.tags_found += std::count_if(detections.begin(), detections.end(),
-                                      [&](const TagDetection& d) { return d.id == tag.tag_id; }) > 0;
-    try {
-      const Perception conditional = read_configuration(detections, s.object, s.camera, options);
-      for (std::size_t i = 0; i < s.absolute.size(); ++i)
-        row.errors.push_back(std::abs(std::remainder(conditional.links[i].absolute_deg - s.absolute[i], 360.0)));
-      row.correct_conditional += conditional.configuration_steps == s.steps;
-      options.model = articulated::Model::basic;
-      row.correct_basic += read_configuration(detections, s.object, s.camera, options).configuration_steps == s.steps;
-    } catch (const PerceptionError& e) {
-      ++row.failures;
-      std::cerr << "scene " << k << " at " << granularity << " deg: " << e.what() << "\n";
+    const SampledScene s = sample_scene(object, camera, settings, rng);
+    const Scene scene = make_scene(s.object, s.absolute, settings.reference_size);
+    for (bool distortion : {false, true}) {
+      CameraDescription drawn = s.camera;
+      if (distortion) drawn.distortion = s.distortion;
+      const cv::Mat image = render_scene(scene, drawn, s.render);
+      if (k == 0 && !settings.out.empty())
+        write_png(settings.out + (distortion ? "/example_distorted.png" : "/example.png"), image);
+      for (AccuracyRow& row : rows)
+        if (row.condition.distortion == distortion) read_scene(s, image, row, settings, k);
+    }
+    // The first scenes also serve, each with one defect, as scenes that must be refused.
+    if (k < static_cast<int>(std::size(kDefects))) {
+      const auto bad = defective(s, k, paper, rng);
+      if (!bad) continue;
+      for (bool distortion : {false, true}) {
+        CameraDescription drawn = s.camera;
+        if (distortion) drawn.distortion = s.distortion;
+        const cv::Mat image = render_scene(bad->first, drawn, bad->second);
+        for (AccuracyRow& row : rows) {
+          if (row.condition.distortion != distortion) continue;
+          ++row.defective;
+          try {
+            (void)perceive(image, s.object, camera_for(s, row.condition), reading_options(settings));
+            std::cerr << "defective scene (" << kDefects[k] << ") was NOT refused\n";
+          } catch (const PerceptionError& e) {
+            ++row.defective_refused;
+          }
+        }
+      }
     }
   }
-  return row;
+  return rows;
 }
 
 std::string accuracy_table(const std::vector<AccuracyRow>& rows, const Settings& settings) {
   std::ostringstream out;
-  out << "Rendered 640x480 scenes of the 7-link object (20 cm links, 5 cm tag36h11 tags), camera 0.95-1.05 m from "
-         "the table centre, tilt uniform in [0, "
-      << settings.max_tilt << "] deg, sensor noise sigma " << settings.noise << " grey levels, blur sigma "
-      << settings.blur << " px, links placed within +-" << settings.slop_deg << " deg of their grid angle.\n\n";
-  out << "| granularity | scenes | tags found | median error (deg) | 95% (deg) | max error (deg) | "
-         "configuration correct (conditional) | configuration correct (basic) | failed readings |\n";
-  out << "|---|---|---|---|---|---|---|---|---|\n";
+  out << "Rendered 640x480 scenes of the 7-link object (20 cm links, 5 cm tag36h11 tags) beside a "
+      << settings.reference_size * 100 << " cm reference tag, granularity "
+      << settings.granularity << " deg, links within +-" << settings.slop_deg
+      << " deg of their grid angle; camera " << settings.min_distance << "-" << settings.max_distance
+      << " m from the scene, tilt uniform in [0, " << settings.max_tilt
+      << "] deg, brightness 0.6-1.3, blur sigma 0.3-1.0 px, noise sigma 1-6 grey levels; distortion k1 uniform in "
+         "[-"
+      << settings.max_k1 << ", " << settings.max_k1
+      << "] (k2 = -0.3 k1|k1|·U(0,1), |p1|, |p2| <= 0.001). Every scene is drawn without and with its distortion and "
+         "read with the camera pose given and with the pose taken from the tags on the table.\n\n";
+  out << "| distortion | camera pose | scenes | read correctly | refused | wrong | median error (deg) | 95% (deg) | "
+         "max error (deg) | defective scenes refused |\n";
+  out << "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const AccuracyRow& r : rows)
-    out << "| " << r.granularity << " | " << r.scenes << " | " << r.tags_found << "/" << r.tags_expected << " | "
+    out << "| " << (r.condition.distortion ? "k1 in +-" + format("%.2f", settings.max_k1) : std::string("none"))
+        << " | " << (r.condition.from_reference ? "from the tags" : "given") << " | " << r.scenes << " | "
+        << r.correct << "/" << r.scenes << " | " << r.refused << " | " << r.wrong << " | "
         << format("%.3f", percentile(r.errors, 0.5)) << " | " << format("%.3f", percentile(r.errors, 0.95)) << " | "
-        << format("%.3f", percentile(r.errors, 1.0)) << " | " << r.correct_conditional << "/" << r.scenes << " | "
-        << r.correct_basic << "/" << r.scenes << " | " << r.failures << " |\n";
+        << format("%.3f", percentile(r.errors, 1.0)) << " | " << r.defective_refused << "/" << r.defective << " |\n";
+  out << "\nDefects (one per scene, on the first scenes): ";
+  for (std::size_t d = 0; d < std::size(kDefects); ++d) out << (d ? ", " : "") << kDefects[d];
+  out << ".\n";
   return out.str();
 }
 
@@ -322,10 +467,13 @@ void write_text(const std::string& path, const std::string& text) {
 int main(int argc, char** argv) {
   Settings settings;
   CLI::App app{"Accuracy of the perception adapter on rendered scenes, and the relative-vs-absolute noise study"};
-  app.add_option("--scenes", settings.scenes, "scenes per granularity")->check(CLI::Range(1, 10000));
-  app.add_option("--noise", settings.noise, "sensor noise sigma, grey levels");
-  app.add_option("--blur", settings.blur, "blur sigma, pixels");
+  app.add_option("--scenes", settings.scenes, "readable scenes")->check(CLI::Range(1, 10000));
+  app.add_option("--granularity", settings.granularity, "rotation step of the configurations, degrees")
+      ->check(CLI::IsMember({90, 60, 45, 30, 20, 15}));
   app.add_option("--max-tilt", settings.max_tilt, "largest camera tilt, degrees")->check(CLI::Range(0.0, 60.0));
+  app.add_option("--max-k1", settings.max_k1, "largest |k1| of the distorted scenes")->check(CLI::Range(0.0, 0.5));
+  app.add_option("--reference-size", settings.reference_size, "edge of the reference tag's black square, metres")
+      ->check(CLI::Range(0.02, 0.2));
   app.add_option("--slop", settings.slop_deg, "links lie within +-this of their grid angle, degrees");
   app.add_option("--seed", settings.seed, "seed of scenes and noise");
   app.add_option("--trials", settings.trials, "trials per cell of the noise study (0: skip it)");
@@ -338,8 +486,7 @@ int main(int argc, char** argv) {
     const auto object = articulated::load_object_description(settings.object_path);
     const auto camera = load_camera_description(settings.camera_path);
     std::mt19937_64 rng(settings.seed);
-    std::vector<AccuracyRow> rows;
-    for (int granularity : {90, 45, 30}) rows.push_back(run_granularity(granularity, settings, object, camera, rng));
+    const std::vector<AccuracyRow> rows = run_accuracy(settings, object, camera, rng);
     const std::string accuracy = accuracy_table(rows, settings);
     std::cout << accuracy << "\n";
     if (!settings.out.empty()) write_text(settings.out + "/accuracy.md", accuracy);
@@ -353,9 +500,9 @@ int main(int argc, char** argv) {
       }
     }
     bool good = true;
-    for (const AccuracyRow& r : rows)
-      good = good && r.failures == 0 && r.tags_found == r.tags_expected && percentile(r.errors, 0.5) < 1.0 &&
-             percentile(r.errors, 1.0) < 2.0 && r.correct_conditional == r.scenes;
+    for (const AccuracyRow& r : rows)  // the targets
+      good = good && r.correct == r.scenes && percentile(r.errors, 0.5) <= 0.1 && percentile(r.errors, 1.0) <= 1.0 &&
+             r.defective_refused == r.defective;
     std::cout << (good ? "\nall targets met\n" : "\nSOME TARGETS MISSED\n");
     return good ? 0 : 1;
   } catch (const std::exception& e) {
