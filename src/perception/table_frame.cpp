@@ -156,6 +156,39 @@ class JointFit : public cv::LMSolver::Callback {
   std::vector<double> plane_sizes_;
 };
 
+// Levenberg–Marquardt on the normal equations with Marquardt's diagonal scaling: a few dozen parameters at most.
+void levenberg_marquardt(const JointFit& fit, cv::Mat& p) {
+  cv::Mat r, j;
+  fit.compute(p, r, j);
+  double cost = r.dot(r), lambda = 1e-3;
+  for (int iteration = 0; iteration < 100; ++iteration) {
+    const cv::Mat normal = j.t() * j, gradient = j.t() * r;
+    bool improved = false;
+    for (int attempt = 0; attempt < 12 && !improved; ++attempt) {
+      cv::Mat damped = normal.clone();
+      for (int d = 0; d < damped.rows; ++d) damped.at<double>(d, d) *= 1 + lambda;
+      cv::Mat step;
+      if (!cv::solve(damped, -gradient, step, cv::DECOMP_CHOLESKY)) cv::solve(damped, -gradient, step, cv::DECOMP_SVD);
+      const cv::Mat trial = p + step;
+      cv::Mat trial_r;
+      fit.compute(trial, trial_r, cv::noArray());
+      const double trial_cost = trial_r.dot(trial_r);
+      if (trial_cost < cost) {
+        improved = true;
+        const double decrease = cost - trial_cost;
+        p = trial;
+        cost = trial_cost;
+        lambda = std::max(lambda / 3, 1e-9);
+        if (decrease < 1e-12 * (1 + cost)) return;
+        fit.compute(p, r, j);
+      } else {
+        lambda *= 4;
+      }
+    }
+    if (!improved) return;  // at the minimum to machine precision
+  }
+}
+
 double rms(const double* residual, int count) {
   double sum = 0;
   for (int i = 0; i < count; ++i) sum += residual[i] * residual[i];
@@ -191,7 +224,7 @@ FitResult fit_jointly(const CameraDescription& camera, const CameraPose& start,
     p.at<double>(row++) = seen.pose.theta_deg * kPi / 180.0;
   }
   auto fit = cv::makePtr<JointFit>(camera, observed_refs, placed, observed_plane, sizes);
-  cv::LMSolver::create(fit, 200)->run(p);
+  levenberg_marquardt(*fit, p);
 
   FitResult result;
   std::vector<double> residual(static_cast<std::size_t>(fit->residual_count()));
@@ -320,7 +353,19 @@ TableFrame estimate_table_frame(const std::vector<TagDetection>& detections, con
     return perimeter_px(*a->detection) < perimeter_px(*b->detection);
   });
   const std::size_t anchor_index = static_cast<std::size_t>(anchor - evidence.data());
-  const CameraPose start = camera_pose_from_placed_tag(anchor->solutions[best.choice[anchor_index]], *anchor->placed);
+  // The anchor's own normal is that of one small tag; turn it onto the consensus of all agreeing tags.
+  TagPose3 anchor_pose = anchor->solutions[best.choice[anchor_index]];
+  {
+    const cv::Vec3d from = table_normal_in_camera(anchor_pose), to = best.normal;
+    const cv::Vec3d axis = from.cross(to);
+    const double sine = cv::norm(axis), cosine = from.dot(to) / (cv::norm(from) * cv::norm(to));
+    if (sine > 1e-12) {
+      cv::Matx33d turn;
+      cv::Rodrigues(axis * (std::atan2(sine, cosine) / sine), turn);
+      anchor_pose.rotation = turn * anchor_pose.rotation;
+    }
+  }
+  const CameraPose start = camera_pose_from_placed_tag(anchor_pose, *anchor->placed);
   FitResult fit;
   for (int round = 0; round < 2; ++round) {
     fit = fit_jointly(camera, start, refs, plane);

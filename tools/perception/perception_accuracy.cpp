@@ -15,11 +15,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <opencv2/imgproc.hpp>
 #include <optional>
 #include <random>
 #include <sstream>
-
-#include <opencv2/imgproc.hpp>
 
 #include "artiplan/articulated/object_file.hpp"
 #include "artiplan/perception/camera.hpp"
@@ -87,8 +86,8 @@ double point_segment(cv::Vec2d p, cv::Vec2d a, cv::Vec2d b) {
 }
 
 double segment_distance(cv::Vec2d p1, cv::Vec2d p2, cv::Vec2d q1, cv::Vec2d q2) {
-  return std::min({point_segment(p1, q1, q2), point_segment(p2, q1, q2), point_segment(q1, p1, p2),
-                   point_segment(q2, p1, p2)});
+  return std::min(
+      {point_segment(p1, q1, q2), point_segment(p2, q1, q2), point_segment(q1, p1, p2), point_segment(q2, p1, p2)});
 }
 
 // Tags that do not cover each other, non-adjacent links that do not cross, no bar under a tag that is not its own
@@ -167,15 +166,15 @@ SampledScene sample_scene(const articulated::ObjectDescription& prototype, const
     const double azimuth = 2 * kPi * unit(rng);
     const cv::Vec3d outward(std::cos(azimuth), std::sin(azimuth), 0);
     const double t = s.tilt * kPi / 180;
-    s.camera.pose = look_at(target + s.distance * (std::sin(t) * outward + cv::Vec3d(0, 0, std::cos(t))), target,
-                            -outward);
+    s.camera.pose =
+        look_at(target + s.distance * (std::sin(t) * outward + cv::Vec3d(0, 0, std::cos(t))), target, -outward);
     s.camera.reference_tag_size_m = settings.reference_size;
     if (!acceptable(make_scene(s.object, s.absolute, settings.reference_size), s.camera, paper,
                     paper * settings.reference_size / prototype.tag_size_m))
       continue;
     const double k1 = settings.max_k1 * (2 * unit(rng) - 1);
-    s.distortion = {k1, -0.3 * k1 * std::abs(k1) * unit(rng), 0.001 * (2 * unit(rng) - 1),
-                    0.001 * (2 * unit(rng) - 1), 0};
+    s.distortion = {k1, -0.3 * k1 * std::abs(k1) * unit(rng), 0.001 * (2 * unit(rng) - 1), 0.001 * (2 * unit(rng) - 1),
+                    0};
     s.render.noise_sigma = between(1, 6);
     s.render.blur_sigma_px = between(0.3, 1.0);
     s.render.brightness = between(0.6, 1.3);
@@ -238,11 +237,11 @@ void read_scene(const SampledScene& s, const cv::Mat& image, AccuracyRow& row, c
 }
 
 // The defects of the issue's scenes, each applied to a sampled scene: they must all be refused.
-const char* const kDefects[] = {"missing tag", "duplicate tag", "unknown id", "halfway angle", "broken chain",
-                                "heavy blur and noise"};
+const char* const kDefects[] = {"missing tag",   "duplicate tag", "unknown id",
+                                "halfway angle", "broken chain",  "heavy blur and noise"};
 
 std::optional<std::pair<Scene, RenderOptions>> defective(const SampledScene& s, int defect, double paper,
-                                                          std::mt19937_64& rng) {
+                                                         std::mt19937_64& rng) {
   RenderOptions render = s.render;
   const double reference_paper = paper * s.camera.reference_tag_size_m / s.object.tag_size_m;
   Scene scene = make_scene(s.object, s.absolute, s.camera.reference_tag_size_m);
@@ -264,7 +263,9 @@ std::optional<std::pair<Scene, RenderOptions>> defective(const SampledScene& s, 
     return false;
   };
   switch (defect) {
-    case 0: scene.tags.erase(scene.tags.begin() + 3); break;
+    case 0:
+      scene.tags.erase(scene.tags.begin() + 3);
+      break;
     case 1:
       if (!place_stray(link_tag(2))) return std::nullopt;
       break;
@@ -300,7 +301,11 @@ std::vector<AccuracyRow> run_accuracy(const Settings& settings, const articulate
                                       const CameraDescription& camera, std::mt19937_64& rng) {
   std::vector<AccuracyRow> rows;
   for (bool distortion : {false, true})
-    for (bool from_reference : {false, true}) rows.push_back({{distortion, from_reference}});
+    for (bool from_reference : {false, true}) {
+      AccuracyRow row;
+      row.condition = {distortion, from_reference};
+      rows.push_back(row);
+    }
   const TagFamilyInfo info = tag_family_info(object.tag_family);
   const double paper = object.tag_size_m * (info.total_width + 2) / info.width_at_border;
   for (int k = 0; k < settings.scenes; ++k) {
@@ -342,10 +347,9 @@ std::vector<AccuracyRow> run_accuracy(const Settings& settings, const articulate
 std::string accuracy_table(const std::vector<AccuracyRow>& rows, const Settings& settings) {
   std::ostringstream out;
   out << "Rendered 640x480 scenes of the 7-link object (20 cm links, 5 cm tag36h11 tags) beside a "
-      << settings.reference_size * 100 << " cm reference tag, granularity "
-      << settings.granularity << " deg, links within +-" << settings.slop_deg
-      << " deg of their grid angle; camera " << settings.min_distance << "-" << settings.max_distance
-      << " m from the scene, tilt uniform in [0, " << settings.max_tilt
+      << settings.reference_size * 100 << " cm reference tag, granularity " << settings.granularity
+      << " deg, links within +-" << settings.slop_deg << " deg of their grid angle; camera " << settings.min_distance
+      << "-" << settings.max_distance << " m from the scene, tilt uniform in [0, " << settings.max_tilt
       << "] deg, brightness 0.6-1.3, blur sigma 0.3-1.0 px, noise sigma 1-6 grey levels; distortion k1 uniform in "
          "[-"
       << settings.max_k1 << ", " << settings.max_k1
@@ -356,8 +360,8 @@ std::string accuracy_table(const std::vector<AccuracyRow>& rows, const Settings&
   out << "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const AccuracyRow& r : rows)
     out << "| " << (r.condition.distortion ? "k1 in +-" + format("%.2f", settings.max_k1) : std::string("none"))
-        << " | " << (r.condition.from_reference ? "from the tags" : "given") << " | " << r.scenes << " | "
-        << r.correct << "/" << r.scenes << " | " << r.refused << " | " << r.wrong << " | "
+        << " | " << (r.condition.from_reference ? "from the tags" : "given") << " | " << r.scenes << " | " << r.correct
+        << "/" << r.scenes << " | " << r.refused << " | " << r.wrong << " | "
         << format("%.3f", percentile(r.errors, 0.5)) << " | " << format("%.3f", percentile(r.errors, 0.95)) << " | "
         << format("%.3f", percentile(r.errors, 1.0)) << " | " << r.defective_refused << "/" << r.defective << " |\n";
   out << "\nDefects (one per scene, on the first scenes): ";
@@ -417,8 +421,8 @@ std::string study_svg(const std::vector<StudyPoint>& points) {
   for (int i = 0; i <= 5; ++i) {
     const double y = y_of(i / 5.0);
     svg << "<line x1=\"" << left << "\" y1=\"" << y << "\" x2=\"" << left + plot_w << "\" y2=\"" << y
-        << "\" stroke=\"#ddd\"/>\n<text x=\"" << left - 8 << "\" y=\"" << y + 4 << "\" text-anchor=\"end\">"
-        << i * 20 << "%</text>\n";
+        << "\" stroke=\"#ddd\"/>\n<text x=\"" << left - 8 << "\" y=\"" << y + 4 << "\" text-anchor=\"end\">" << i * 20
+        << "%</text>\n";
   }
   for (std::size_t links : kStudyLinks)
     svg << "<text x=\"" << x_of(static_cast<double>(links)) << "\" y=\"" << top + plot_h + 18
@@ -435,8 +439,9 @@ std::string study_svg(const std::vector<StudyPoint>& points) {
           << (s > 0 ? std::string(" stroke-dasharray=\"") + dashes[s] + "\"" : std::string()) << " points=\"";
       for (const StudyPoint& p : points) {
         if (p.sigma != kStudySigmas[s]) continue;
-        const double value = reading == 0 ? p.rates.conditional : reading == 1 ? p.rates.basic_from_tags
-                                                                                : p.rates.basic_forward;
+        const double value = reading == 0   ? p.rates.conditional
+                             : reading == 1 ? p.rates.basic_from_tags
+                                            : p.rates.basic_forward;
         svg << x_of(static_cast<double>(p.links)) << "," << y_of(value) << " ";
       }
       svg << "\"/>\n";
