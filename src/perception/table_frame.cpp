@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <opencv2/calib3d.hpp>
 #include <set>
 #include <sstream>
@@ -85,7 +86,7 @@ bool better(const Hypothesis& a, const Hypothesis& b) {
 
 // The joint fit: the camera pose (Rodrigues vector, translation) and each plane tag's place on the table (x, y,
 // heading) minimising all corners' reprojection errors; reference tags stay where they are placed.
-class JointFit : public cv::LMSolver::Callback {
+class JointFit {
  public:
   JointFit(const CameraDescription& camera, std::vector<std::array<cv::Point2d, 4>> observed_references,
            std::vector<PlacedTag> references, std::vector<std::array<cv::Point2d, 4>> observed_plane,
@@ -120,7 +121,8 @@ class JointFit : public cv::LMSolver::Callback {
     }
   }
 
-  bool compute(cv::InputArray param, cv::OutputArray err, cv::OutputArray jacobian) const override {
+  // The residuals at `param` and, when asked for, their Jacobian by forward differences.
+  bool compute(cv::InputArray param, cv::OutputArray err, cv::OutputArray jacobian) const {
     cv::Mat p = param.getMat();
     const int n = p.rows * p.cols, m = residual_count();
     err.create(m, 1, CV_64F);
@@ -223,7 +225,7 @@ FitResult fit_jointly(const CameraDescription& camera, const CameraPose& start,
     p.at<double>(row++) = seen.pose.y;
     p.at<double>(row++) = seen.pose.theta_deg * kPi / 180.0;
   }
-  auto fit = cv::makePtr<JointFit>(camera, observed_refs, placed, observed_plane, sizes);
+  const auto fit = std::make_unique<JointFit>(camera, observed_refs, placed, observed_plane, sizes);
   levenberg_marquardt(*fit, p);
 
   FitResult result;

@@ -77,8 +77,8 @@ struct Perception {
   std::vector<LinkReading> links;
   CameraPose camera_pose;                 ///< the pose used (given, or from the reference tag)
   std::optional<TableFrame> table_frame;  ///< how the pose was found, when it came from the tags on the table
-  std::vector<TagDetection> detections;  ///< of the last image
-  std::vector<Issue> issues;  ///< warnings (errors throw)
+  std::vector<TagDetection> detections;   ///< of the last image
+  std::vector<Issue> issues;              ///< warnings (errors throw)
   int granularity_deg = 90;
   articulated::Model model = articulated::Model::conditional;
   Discretised absolute;  ///< link orientations discretised (what the conditional model reads)
