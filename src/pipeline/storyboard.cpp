@@ -26,10 +26,17 @@ std::string escape(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -75,8 +82,9 @@ articulated::Point2 midpoint(const articulated::Point2& a, const articulated::Po
 
 /// Convex hull (Andrew's monotone chain), counter-clockwise.
 std::vector<articulated::Point2> hull(std::vector<articulated::Point2> points) {
-  std::sort(points.begin(), points.end(),
-            [](const articulated::Point2& a, const articulated::Point2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  std::sort(points.begin(), points.end(), [](const articulated::Point2& a, const articulated::Point2& b) {
+    return a.x < b.x || (a.x == b.x && a.y < b.y);
+  });
   if (points.size() < 3) return points;
   const auto turn = [](const articulated::Point2& o, const articulated::Point2& a, const articulated::Point2& b) {
     return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
@@ -102,12 +110,14 @@ std::vector<articulated::Point2> outline(const robot::PlacedShape& placed, const
   switch (placed.shape->kind) {
     case robot::CollisionShape::Kind::box:
       for (int i = 0; i < 8; ++i)
-        local.emplace_back((i & 1 ? 0.5 : -0.5) * size.x(), (i & 2 ? 0.5 : -0.5) * size.y(), (i & 4 ? 0.5 : -0.5) * size.z());
+        local.emplace_back((i & 1 ? 0.5 : -0.5) * size.x(), (i & 2 ? 0.5 : -0.5) * size.y(),
+                           (i & 4 ? 0.5 : -0.5) * size.z());
       break;
     case robot::CollisionShape::Kind::cylinder:
       for (int i = 0; i < 16; ++i) {
         const double a = 2 * std::numbers::pi * i / 16;
-        for (const double z : {-size.y() / 2, size.y() / 2}) local.emplace_back(size.x() * std::cos(a), size.x() * std::sin(a), z);
+        for (const double z : {-size.y() / 2, size.y() / 2})
+          local.emplace_back(size.x() * std::cos(a), size.x() * std::sin(a), z);
       }
       break;
     case robot::CollisionShape::Kind::sphere:
@@ -203,9 +213,9 @@ std::string storyboard_svg(const articulated::ArticulatedObject& object, const s
                "stroke=\"#6c6\" stroke-width=\"3\" stroke-dasharray=\"5,4\" opacity=\"0.7\"");
     // The arms from above, clipped to the panel, under the object.
     if (!panel.arms.empty()) {
-      svg << "<clipPath id=\"panel" << i << "\"><rect x=\"" << view.origin_x << "\" y=\"" << view.origin_y + title_height
-          << "\" width=\"" << panel_size << "\" height=\"" << panel_size - title_height << "\"/></clipPath>\n<g clip-path=\"url(#panel"
-          << i << ")\">\n";
+      svg << "<clipPath id=\"panel" << i << "\"><rect x=\"" << view.origin_x << "\" y=\""
+          << view.origin_y + title_height << "\" width=\"" << panel_size << "\" height=\"" << panel_size - title_height
+          << "\"/></clipPath>\n<g clip-path=\"url(#panel" << i << ")\">\n";
       for (const ArmFootprint& arm : panel.arms)
         for (const std::vector<articulated::Point2>& shape : arm.outlines) {
           svg << "<polygon fill=\"" << (arm.holds ? "#27c" : "#d22") << "\" fill-opacity=\"0.12\" stroke=\""
@@ -222,7 +232,8 @@ std::string storyboard_svg(const articulated::ArticulatedObject& object, const s
     // The hidden link l0: a short stub behind j1 along the base heading.
     const double stub = extent * 0.12;
     const double heading = object.base.theta_deg * std::numbers::pi / 180;
-    polyline(svg, view, {{object.base.x - stub * std::cos(heading), object.base.y - stub * std::sin(heading)}, points[0]},
+    polyline(svg, view,
+             {{object.base.x - stub * std::cos(heading), object.base.y - stub * std::sin(heading)}, points[0]},
              "stroke=\"#bbb\" stroke-width=\"5\"");
     polyline(svg, view, points, "stroke=\"#345\" stroke-width=\"5\" stroke-linecap=\"round\"");
     for (std::size_t j = 0; j + 1 < points.size(); ++j) dot(svg, view, points[j], 3.5, "fill=\"#fff\" stroke=\"#345\"");

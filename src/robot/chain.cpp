@@ -40,7 +40,8 @@ Eigen::VectorXd KinematicChain::clamped(const Eigen::VectorXd& q) const {
   Eigen::VectorXd result = q;
   for (std::size_t i = 0; i < joints.size() && static_cast<Eigen::Index>(i) < q.size(); ++i)
     if (joints[i].limited())
-      result[static_cast<Eigen::Index>(i)] = std::clamp(q[static_cast<Eigen::Index>(i)], joints[i].lower, joints[i].upper);
+      result[static_cast<Eigen::Index>(i)] =
+          std::clamp(q[static_cast<Eigen::Index>(i)], joints[i].lower, joints[i].upper);
   return result;
 }
 

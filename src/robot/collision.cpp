@@ -27,7 +27,8 @@ std::shared_ptr<fcl::CollisionGeometryd> make_geometry(const CollisionShape& sha
                                          shape.size.z() + 2 * padding);
     case CollisionShape::Kind::cylinder:
       return std::make_shared<fcl::Cylinderd>(shape.size.x() + padding, shape.size.y() + 2 * padding);
-    case CollisionShape::Kind::sphere: return std::make_shared<fcl::Sphered>(shape.size.x() + padding);
+    case CollisionShape::Kind::sphere:
+      return std::make_shared<fcl::Sphered>(shape.size.x() + padding);
   }
   throw std::logic_error("unknown shape kind");
 }
@@ -69,7 +70,7 @@ struct CollisionChecker::Impl {
   CollisionOptions options;
   double finger_travel = 0;
   std::vector<ArmModel> arms;
-  std::vector<Object> fixed;  ///< body shapes (only `body` arm shapes are checked against them) ...
+  std::vector<Object> fixed;   ///< body shapes (only `body` arm shapes are checked against them) ...
   std::size_t body_count = 0;  ///< ... the first body_count of `fixed`; the rest is the table
   std::vector<Object> links;
   std::vector<double> link_lengths;
@@ -97,14 +98,14 @@ struct CollisionChecker::Impl {
     Eigen::Isometry3d table_pose = Eigen::Isometry3d::Identity();
     table_pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     table_pose.translation() = Eigen::Vector3d(scene.table.x, scene.table.y, scene.table.z);
-    table_pose = table_pose * Eigen::Translation3d((scene.table.min_x + scene.table.max_x) / 2,
-                                                   (scene.table.min_y + scene.table.max_y) / 2,
-                                                   -scene.table.thickness / 2);
-    fixed.push_back(make_object("table",
-                                std::make_shared<fcl::Boxd>(scene.table.max_x - scene.table.min_x,
-                                                            scene.table.max_y - scene.table.min_y,
-                                                            scene.table.thickness),
-                                table_pose));
+    table_pose =
+        table_pose * Eigen::Translation3d((scene.table.min_x + scene.table.max_x) / 2,
+                                          (scene.table.min_y + scene.table.max_y) / 2, -scene.table.thickness / 2);
+    fixed.push_back(
+        make_object("table",
+                    std::make_shared<fcl::Boxd>(scene.table.max_x - scene.table.min_x,
+                                                scene.table.max_y - scene.table.min_y, scene.table.thickness),
+                    table_pose));
     link_lengths = object.link_lengths;
     link_width = scene.links.width;
     link_height = scene.links.height;
@@ -131,9 +132,10 @@ struct CollisionChecker::Impl {
         bool found = false;
         for (std::size_t j = 0; j < dof && !found; ++j) {
           const std::string& name = chain.joints[j].name;
-          if (name == shape.frame || (name.size() > shape.frame.size() &&
-                                      name.compare(name.size() - shape.frame.size(), shape.frame.size(), shape.frame) == 0 &&
-                                      name[name.size() - shape.frame.size() - 1] == '_')) {
+          if (name == shape.frame ||
+              (name.size() > shape.frame.size() &&
+               name.compare(name.size() - shape.frame.size(), shape.frame.size(), shape.frame) == 0 &&
+               name[name.size() - shape.frame.size() - 1] == '_')) {
             placed.frame = j;
             found = true;
           }
@@ -153,7 +155,8 @@ struct CollisionChecker::Impl {
                            placed.shape.bounding_radius() + finger_travel + options.padding;
       for (std::size_t j = 0; j < dof && j <= placed.frame; ++j) {
         double along = 0;
-        for (std::size_t k = j + 1; k <= placed.frame && k < dof; ++k) along += chain.joints[k].origin.translation().norm();
+        for (std::size_t k = j + 1; k <= placed.frame && k < dof; ++k)
+          along += chain.joints[k].origin.translation().norm();
         if (placed.frame == dof) along += chain.tip_offset.translation().norm();
         model.lever[j] = std::max(model.lever[j], along + reach);
       }
@@ -174,14 +177,14 @@ struct CollisionChecker::Impl {
   void place_links(const std::vector<double>& absolute_deg) {
     const std::vector<articulated::Point2> points = articulated::chain_points(object, absolute_deg);
     const double yaw = table.yaw_deg * std::numbers::pi / 180;
-    const Eigen::Isometry3d table_pose = Eigen::Translation3d(table.x, table.y, table.z) *
-                                         Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ());
+    const Eigen::Isometry3d table_pose =
+        Eigen::Translation3d(table.x, table.y, table.z) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ());
     for (std::size_t k = 0; k < links.size(); ++k) {
       const double heading = (object.base.theta_deg + absolute_deg[k]) * std::numbers::pi / 180;
-      const Eigen::Isometry3d pose =
-          table_pose *
-          Eigen::Translation3d((points[k].x + points[k + 1].x) / 2, (points[k].y + points[k + 1].y) / 2, link_height / 2) *
-          Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ());
+      const Eigen::Isometry3d pose = table_pose *
+                                     Eigen::Translation3d((points[k].x + points[k + 1].x) / 2,
+                                                          (points[k].y + points[k + 1].y) / 2, link_height / 2) *
+                                     Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ());
       links[k].place(pose);
     }
   }
@@ -241,8 +244,9 @@ struct CollisionChecker::Impl {
     for (std::size_t a = 0; a < arms.size(); ++a) {
       double arm_motion = 0;
       for (std::size_t j = 0; j < arms[a].lever.size(); ++j)
-        arm_motion += std::abs(to.arms[a].q[static_cast<Eigen::Index>(j)] - from.arms[a].q[static_cast<Eigen::Index>(j)]) *
-                      arms[a].lever[j];
+        arm_motion +=
+            std::abs(to.arms[a].q[static_cast<Eigen::Index>(j)] - from.arms[a].q[static_cast<Eigen::Index>(j)]) *
+            arms[a].lever[j];
       motion = std::max(motion, arm_motion);
     }
     double object_motion = 0;
@@ -262,7 +266,9 @@ CollisionChecker::~CollisionChecker() = default;
 CollisionChecker::CollisionChecker(CollisionChecker&&) noexcept = default;
 CollisionChecker& CollisionChecker::operator=(CollisionChecker&&) noexcept = default;
 
-std::optional<Contact> CollisionChecker::check(const WorldState& state) const { return impl_->check(state); }
+std::optional<Contact> CollisionChecker::check(const WorldState& state) const {
+  return impl_->check(state);
+}
 
 std::size_t CollisionChecker::samples_for(const WorldState& from, const WorldState& to) const {
   return impl_->samples_for(from, to);
@@ -274,8 +280,7 @@ std::optional<Contact> CollisionChecker::check_motion(const WorldState& from, co
   WorldState state = from;
   for (std::size_t i = 0; i < samples; ++i) {
     const double t = static_cast<double>(i) / static_cast<double>(samples - 1);
-    for (std::size_t a = 0; a < state.arms.size(); ++a)
-      state.arms[a].q = (1 - t) * from.arms[a].q + t * to.arms[a].q;
+    for (std::size_t a = 0; a < state.arms.size(); ++a) state.arms[a].q = (1 - t) * from.arms[a].q + t * to.arms[a].q;
     for (std::size_t k = 0; k < state.absolute_deg.size(); ++k)
       state.absolute_deg[k] = (1 - t) * from.absolute_deg[k] + t * to.absolute_deg[k];
     if (std::optional<Contact> contact = impl_->check(state)) {
@@ -299,8 +304,14 @@ std::vector<PlacedShape> CollisionChecker::place_arm(std::size_t arm, const Eige
   return placed;
 }
 
-std::size_t CollisionChecker::num_arms() const { return impl_->arms.size(); }
-const Arm& CollisionChecker::arm(std::size_t index) const { return impl_->arms.at(index).arm; }
-std::uint64_t CollisionChecker::checks() const { return impl_->checks; }
+std::size_t CollisionChecker::num_arms() const {
+  return impl_->arms.size();
+}
+const Arm& CollisionChecker::arm(std::size_t index) const {
+  return impl_->arms.at(index).arm;
+}
+std::uint64_t CollisionChecker::checks() const {
+  return impl_->checks;
+}
 
 }  // namespace artiplan::robot

@@ -109,9 +109,12 @@ std::vector<CollisionShape> read_shapes(const json& value, const std::string& so
 
 double CollisionShape::bounding_radius() const {
   switch (kind) {
-    case Kind::box: return size.norm() / 2;
-    case Kind::cylinder: return std::hypot(size.x(), size.y() / 2);
-    case Kind::sphere: return size.x();
+    case Kind::box:
+      return size.norm() / 2;
+    case Kind::cylinder:
+      return std::hypot(size.x(), size.y() / 2);
+    case Kind::sphere:
+      return size.x();
   }
   return 0;
 }

@@ -7,7 +7,10 @@ namespace artiplan::robot {
 
 ExecutabilityTest::ExecutabilityTest(std::vector<Arm> arms, Scene scene, const CollisionGeometry& geometry,
                                      articulated::ArticulatedObject object, ExecutabilityOptions options)
-    : arms_(std::move(arms)), scene_(std::move(scene)), object_(std::move(object)), options_(options),
+    : arms_(std::move(arms)),
+      scene_(std::move(scene)),
+      object_(std::move(object)),
+      options_(options),
       checker_(std::make_unique<CollisionChecker>(geometry, arms_, scene_, object_, options.collision)) {}
 
 std::optional<Eigen::VectorXd> ExecutabilityTest::grasp(std::size_t arm, const LinkGrasp& pose) {
@@ -18,7 +21,8 @@ std::optional<Eigen::VectorXd> ExecutabilityTest::grasp(std::size_t arm, const L
   ++statistics_.ik_solves;
   std::optional<Eigen::VectorXd> solution;
   for (const double flip : {0.0, 180.0}) {
-    const IkResult result = solve_ik(arms_[arm].chain, top_down_pose(pose.position, yaw + flip), arms_[arm].start, options_.ik);
+    const IkResult result =
+        solve_ik(arms_[arm].chain, top_down_pose(pose.position, yaw + flip), arms_[arm].start, options_.ik);
     if (result.ok()) {
       solution = result.q;
       break;
@@ -30,8 +34,7 @@ std::optional<Eigen::VectorXd> ExecutabilityTest::grasp(std::size_t arm, const L
 
 std::optional<std::size_t> ExecutabilityTest::blocked_joint(const std::vector<double>& absolute_deg) {
   ++statistics_.configurations;
-  std::vector<long> key;
-  for (double angle : absolute_deg) key.push_back(std::lround(articulated::normalize_degrees(angle) * 10));
+  std::vector<long> key = key_of(absolute_deg);
   if (const auto found = configurations_.find(key); found != configurations_.end()) {
     ++statistics_.cached;
     return found->second;
@@ -72,7 +75,8 @@ std::optional<std::size_t> ExecutabilityTest::blocked_joint(const std::vector<do
     bool possible = false;
     for (std::size_t holder = 0; holder < 2 && !possible; ++holder) {
       const std::size_t rotator = 1 - holder;
-      const std::optional<Eigen::VectorXd> turn = grasp(rotator, link_grasp(scene_, object_, absolute_deg, joint, along_turned));
+      const std::optional<Eigen::VectorXd> turn =
+          grasp(rotator, link_grasp(scene_, object_, absolute_deg, joint, along_turned));
       if (!turn) continue;
       WorldState world;
       world.absolute_deg = absolute_deg;
@@ -95,6 +99,18 @@ std::optional<std::size_t> ExecutabilityTest::blocked_joint(const std::vector<do
   return blocked;
 }
 
-bool ExecutabilityTest::operator()(const std::vector<double>& absolute_deg) { return !blocked_joint(absolute_deg); }
+std::vector<long> ExecutabilityTest::key_of(const std::vector<double>& absolute_deg) {
+  std::vector<long> key;
+  for (double angle : absolute_deg) key.push_back(std::lround(articulated::normalize_degrees(angle) * 10));
+  return key;
+}
+
+void ExecutabilityTest::accept_always(const std::vector<double>& absolute_deg) {
+  configurations_[key_of(absolute_deg)] = std::nullopt;
+}
+
+bool ExecutabilityTest::operator()(const std::vector<double>& absolute_deg) {
+  return !blocked_joint(absolute_deg);
+}
 
 }  // namespace artiplan::robot

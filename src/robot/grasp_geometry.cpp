@@ -88,23 +88,34 @@ std::optional<GraspSpacing> space_grasps(const Scene& scene, const articulated::
 
 const char* to_string(WaypointKind kind) {
   switch (kind) {
-    case WaypointKind::pre_grasp: return "pre_grasp";
-    case WaypointKind::grasp: return "grasp";
-    case WaypointKind::arc: return "arc";
-    case WaypointKind::release: return "release";
-    case WaypointKind::retreat: return "retreat";
+    case WaypointKind::pre_grasp:
+      return "pre_grasp";
+    case WaypointKind::grasp:
+      return "grasp";
+    case WaypointKind::arc:
+      return "arc";
+    case WaypointKind::release:
+      return "release";
+    case WaypointKind::retreat:
+      return "retreat";
   }
   return "?";
 }
 
 const char* to_string(FailureReason reason) {
   switch (reason) {
-    case FailureReason::out_of_reach: return "out of reach";
-    case FailureReason::joint_limits: return "joint limits";
-    case FailureReason::discontinuity: return "discontinuity";
-    case FailureReason::collision: return "collision";
-    case FailureReason::too_narrow: return "link narrower than the closed jaws";
-    case FailureReason::too_wide: return "link wider than the open jaws";
+    case FailureReason::out_of_reach:
+      return "out of reach";
+    case FailureReason::joint_limits:
+      return "joint limits";
+    case FailureReason::discontinuity:
+      return "discontinuity";
+    case FailureReason::collision:
+      return "collision";
+    case FailureReason::too_narrow:
+      return "link narrower than the closed jaws";
+    case FailureReason::too_wide:
+      return "link wider than the open jaws";
   }
   return "?";
 }

@@ -9,7 +9,9 @@ namespace artiplan::robot {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
 
 /// The object's orientations `fraction` of the way through `rotation` from `before`, without wrapping.
 std::vector<double> turned(const std::vector<double>& before, const articulated::Rotation& rotation, double fraction) {
@@ -45,13 +47,19 @@ std::vector<std::vector<double>> waypoint_objects(const std::vector<Waypoint>& w
   return objects;
 }
 
-std::size_t index_of(const std::vector<Arm>& arms, const std::string& name) { return name == arms[0].name ? 0 : 1; }
+std::size_t index_of(const std::vector<Arm>& arms, const std::string& name) {
+  return name == arms[0].name ? 0 : 1;
+}
 
 class StepPlanner {
  public:
   StepPlanner(const std::vector<Arm>& arms, const Scene& scene, const CollisionChecker& checker,
               const MotionOptions& options, MotionResult& result, const std::vector<double>& initial)
-      : arms_(arms), scene_(scene), checker_(checker), options_(options), result_(result),
+      : arms_(arms),
+        scene_(scene),
+        checker_(checker),
+        options_(options),
+        result_(result),
         builder_(arms, starts(arms), options.limits) {
     for (const Arm& arm : arms) world_.arms.push_back({arm.start, false, 0});
     world_.absolute_deg = initial;
@@ -104,16 +112,22 @@ class StepPlanner {
       const Waypoint& waypoint = waypoints[w];
       bool ok = true;
       switch (waypoint.kind) {
-        case WaypointKind::pre_grasp: ok = transit(s, rotator, waypoint.q, "transit"); break;
+        case WaypointKind::pre_grasp:
+          ok = transit(s, rotator, waypoint.q, "transit");
+          break;
         case WaypointKind::grasp:
           ok = straight(s, rotator, waypoint.q, "approach") && grip(s, rotator, true, targets.rotating.link);
           break;
-        case WaypointKind::arc: ok = straight(s, rotator, waypoint.q, "arc", &objects[w]); break;
+        case WaypointKind::arc:
+          ok = straight(s, rotator, waypoint.q, "arc", &objects[w]);
+          break;
         case WaypointKind::release:
           ok = straight(s, rotator, waypoint.q, "arc", &objects[w]) && grip(s, rotator, false, 0) &&
                (!targets.holding.holds || grip(s, holder, false, 0));
           break;
-        case WaypointKind::retreat: ok = straight(s, rotator, waypoint.q, "retreat"); break;
+        case WaypointKind::retreat:
+          ok = straight(s, rotator, waypoint.q, "retreat");
+          break;
       }
       if (!ok) return false;
     }
@@ -223,14 +237,16 @@ MotionResult plan_motions(const std::vector<Arm>& arms, const Scene& scene, cons
     const std::size_t holder = index_of(arms, candidate.holding.arm);
     WorldState world;
     world.arms.resize(2);
-    world.arms[holder] = {candidate.holding.q, candidate.holding.holds, candidate.holding.holds ? candidate.holding.link : 0};
+    world.arms[holder] = {candidate.holding.q, candidate.holding.holds,
+                          candidate.holding.holds ? candidate.holding.link : 0};
     const std::vector<Waypoint>& waypoints = candidate.rotating.waypoints;
     const std::vector<std::vector<double>> objects = waypoint_objects(waypoints, before, candidate.rotation);
     // Every waypoint, and every segment after the first (the grasped motions: approach, arc, release, retreat).
     WorldState previous;
     for (std::size_t w = 0; w < waypoints.size(); ++w) {
       const Waypoint& waypoint = waypoints[w];
-      world.arms[1 - holder] = {waypoint.q, waypoint.gripper_closed, waypoint.gripper_closed ? candidate.rotating.link : 0};
+      world.arms[1 - holder] = {waypoint.q, waypoint.gripper_closed,
+                                waypoint.gripper_closed ? candidate.rotating.link : 0};
       world.absolute_deg = objects[w];
       std::optional<Contact> contact = checker.check(world);
       if (!contact && w > 0) {
@@ -241,8 +257,15 @@ MotionResult plan_motions(const std::vector<Arm>& arms, const Scene& scene, cons
         contact = checker.check_motion(previous, to);
       }
       if (contact)
-        return ArmFailure{candidate.rotating.arm, "rotating", candidate.rotating.link, waypoint.kind, w,
-                          waypoint.pose.position, waypoint.pose.yaw_deg, FailureReason::collision, contact->describe()};
+        return ArmFailure{candidate.rotating.arm,
+                          "rotating",
+                          candidate.rotating.link,
+                          waypoint.kind,
+                          w,
+                          waypoint.pose.position,
+                          waypoint.pose.yaw_deg,
+                          FailureReason::collision,
+                          contact->describe()};
       previous = world;
     }
     return std::nullopt;

@@ -25,7 +25,8 @@ std::vector<ArmSpec> Scene::baxter_arms() {
     const double inner_face = side == "left" ? 0.008 : 0.00325;
     arm.jaw_closed = 2 * inner_face;
     arm.jaw_open = 2 * (inner_face + 0.020833);
-    for (int i = 0; i < 7; ++i) arm.start.emplace_back(side + "_" + joints[i], side == "left" ? left[i] : left[i] * mirror[i]);
+    for (int i = 0; i < 7; ++i)
+      arm.start.emplace_back(side + "_" + joints[i], side == "left" ? left[i] : left[i] * mirror[i]);
     arms.push_back(std::move(arm));
   }
   return arms;
@@ -171,7 +172,8 @@ Scene parse_scene(const std::string& json_text, const std::string& source_name) 
   }
   if (root.has("arms")) {
     const json& arms = document.at("arms");
-    if (!arms.is_array() || arms.size() != 2) root.fail("expected an array of two arms (one holds, one rotates)", "arms");
+    if (!arms.is_array() || arms.size() != 2)
+      root.fail("expected an array of two arms (one holds, one rotates)", "arms");
     scene.arms.clear();
     for (std::size_t i = 0; i < arms.size(); ++i)
       scene.arms.push_back(read_arm(Reader(arms[i], "arms[" + std::to_string(i) + "]", source_name)));
@@ -190,9 +192,15 @@ Scene load_scene(const std::string& path) {
 
 std::string write_scene(const Scene& scene) {
   json document;
-  document["table"] = {{"x", scene.table.x},         {"y", scene.table.y},         {"z", scene.table.z},
-                       {"yaw_deg", scene.table.yaw_deg}, {"min_x", scene.table.min_x}, {"max_x", scene.table.max_x},
-                       {"min_y", scene.table.min_y},     {"max_y", scene.table.max_y}, {"thickness", scene.table.thickness}};
+  document["table"] = {{"x", scene.table.x},
+                       {"y", scene.table.y},
+                       {"z", scene.table.z},
+                       {"yaw_deg", scene.table.yaw_deg},
+                       {"min_x", scene.table.min_x},
+                       {"max_x", scene.table.max_x},
+                       {"min_y", scene.table.min_y},
+                       {"max_y", scene.table.max_y},
+                       {"thickness", scene.table.thickness}};
   document["links"] = {{"width", scene.links.width}, {"height", scene.links.height}};
   if (scene.object_base)
     document["object_base"] = {

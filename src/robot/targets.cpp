@@ -133,8 +133,9 @@ ArmPlan follow(const Arm& arm, const Eigen::VectorXd& from, const std::vector<Wa
   IkStatus status = IkStatus::out_of_reach;
   const std::vector<Eigen::VectorXd> entries = entry_configurations(arm, from, goals.front(), ik, status);
   ArmPlan best;
-  best.failure = ArmFailure{
-      arm.name, role, link, goals.front().kind, 0, goals.front().position, goals.front().yaw_deg, reason_of(status), {}};
+  best.failure =
+      ArmFailure{arm.name,          role, link, goals.front().kind, 0, goals.front().position, goals.front().yaw_deg,
+                 reason_of(status), {}};
   for (const Eigen::VectorXd& entry : entries) {
     ArmPlan plan = follow_from(arm, from, entry, goals, scene, ik, role, link);
     if (plan.ok) return plan;
@@ -159,7 +160,8 @@ std::vector<ArmPlan> both_yaws(const Arm& arm, const Eigen::VectorXd& from, Make
       furthest = std::move(plan);
   }
   if (feasible.empty()) return {std::move(*furthest)};
-  std::stable_sort(feasible.begin(), feasible.end(), [](const ArmPlan& a, const ArmPlan& b) { return a.motion < b.motion; });
+  std::stable_sort(feasible.begin(), feasible.end(),
+                   [](const ArmPlan& a, const ArmPlan& b) { return a.motion < b.motion; });
   return feasible;
 }
 
@@ -288,13 +290,21 @@ TargetsResult plan_targets(const std::vector<Arm>& arms, const Scene& scene,
       detail.precision(4);
       if (width < arm.jaw_closed) {
         detail << "link " << width << " m, closed jaws " << arm.jaw_closed << " m";
-        return ArmFailure{arm.name, role, link, WaypointKind::grasp, 0, grasp.position, grasp.heading_deg,
-                          FailureReason::too_narrow, detail.str()};
+        return ArmFailure{arm.name,
+                          role,
+                          link,
+                          WaypointKind::grasp,
+                          0,
+                          grasp.position,
+                          grasp.heading_deg,
+                          FailureReason::too_narrow,
+                          detail.str()};
       }
       if (width > arm.jaw_open - 0.002) {
         detail << "link " << width << " m, open jaws " << arm.jaw_open << " m";
-        return ArmFailure{arm.name, role, link, WaypointKind::grasp, 0, grasp.position, grasp.heading_deg,
-                          FailureReason::too_wide, detail.str()};
+        return ArmFailure{
+            arm.name,    role, link, WaypointKind::grasp, 0, grasp.position, grasp.heading_deg, FailureReason::too_wide,
+            detail.str()};
       }
       return std::nullopt;
     };
@@ -348,10 +358,10 @@ TargetsResult plan_targets(const std::vector<Arm>& arms, const Scene& scene,
       std::vector<StepTargets> candidates;
       for (const auto& [held, hold_motion] : holds)
         for (const ArmPlan& turn : turns)
-          candidates.push_back(StepTargets{
-              s + 1, step.action, rotation, held,
-              RotateTarget{arms[rotator].name, rotation.joint, spacing.rotator_along, turn.waypoints},
-              hold_motion + turn.motion});
+          candidates.push_back(
+              StepTargets{s + 1, step.action, rotation, held,
+                          RotateTarget{arms[rotator].name, rotation.joint, spacing.rotator_along, turn.waypoints},
+                          hold_motion + turn.motion});
       std::stable_sort(candidates.begin(), candidates.end(),
                        [](const StepTargets& a, const StepTargets& b) { return a.joint_motion < b.joint_motion; });
       std::optional<ArmFailure> rejected;

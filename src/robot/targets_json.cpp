@@ -22,7 +22,9 @@ json joints_json(const std::vector<std::string>& names, const Eigen::VectorXd& q
   return joints;
 }
 
-json link_json(std::size_t link) { return link == 0 ? json(nullptr) : json("l" + std::to_string(link)); }
+json link_json(std::size_t link) {
+  return link == 0 ? json(nullptr) : json("l" + std::to_string(link));
+}
 
 json failure_json(const ArmFailure& failure) {
   return {{"arm", failure.arm},
@@ -62,26 +64,25 @@ std::string write_targets(const TargetsResult& result, const std::string& robot_
                            {"gripper", waypoint.gripper_closed ? "closed" : "open"},
                            {"pose", pose_json(waypoint.pose)},
                            {"joints", joints_json(names_of(step.rotating.arm), waypoint.q)}});
-    document["steps"].push_back(
-        {{"step", step.index},
-         {"action", step.action.name},
-         {"arguments", step.action.arguments},
-         {"joint", "j" + std::to_string(step.rotation.joint)},
-         {"direction", step.rotation.direction},
-         {"angle_deg", step.rotation.angle_deg},
-         {"holding",
-          {{"arm", step.holding.arm},
-           {"link", link_json(step.holding.link)},
-           {"holds", step.holding.holds},
-           {"along", step.holding.along},
-           {"pose", pose_json(step.holding.pose)},
-           {"joints", joints_json(names_of(step.holding.arm), step.holding.q)}}},
-         {"rotating",
-          {{"arm", step.rotating.arm},
-           {"link", link_json(step.rotating.link)},
-           {"along", step.rotating.along},
-           {"waypoints", waypoints}}},
-         {"joint_motion_rad", step.joint_motion}});
+    document["steps"].push_back({{"step", step.index},
+                                 {"action", step.action.name},
+                                 {"arguments", step.action.arguments},
+                                 {"joint", "j" + std::to_string(step.rotation.joint)},
+                                 {"direction", step.rotation.direction},
+                                 {"angle_deg", step.rotation.angle_deg},
+                                 {"holding",
+                                  {{"arm", step.holding.arm},
+                                   {"link", link_json(step.holding.link)},
+                                   {"holds", step.holding.holds},
+                                   {"along", step.holding.along},
+                                   {"pose", pose_json(step.holding.pose)},
+                                   {"joints", joints_json(names_of(step.holding.arm), step.holding.q)}}},
+                                 {"rotating",
+                                  {{"arm", step.rotating.arm},
+                                   {"link", link_json(step.rotating.link)},
+                                   {"along", step.rotating.along},
+                                   {"waypoints", waypoints}}},
+                                 {"joint_motion_rad", step.joint_motion}});
   }
   document["feasible"] = result.feasible();
   document["infeasible"] = json::array();

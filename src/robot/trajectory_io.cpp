@@ -86,8 +86,8 @@ std::string write_trajectory_csv(const Trajectory& trajectory) {
 
 std::string write_trajectory_svg(const Trajectory& trajectory, const std::string& caption) {
   constexpr double width = 1100, panel_height = 300, left = 60, right = 150, top = 40, gap = 40;
-  static const char* colours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2",
-                                  "#7f7f7f", "#bcbd22", "#17becf"};
+  static const char* colours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
+                                  "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
   const std::size_t arms = trajectory.arm_names.size();
   const double height = top + static_cast<double>(arms) * (panel_height + gap) + 10;
   const double duration = std::max(trajectory.duration(), 1e-6);

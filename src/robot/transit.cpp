@@ -52,7 +52,8 @@ class SeededSampler : public ob::StateSampler {
     auto* values = state->as<ob::RealVectorStateSpace::StateType>()->values;
     const auto* centre = near->as<ob::RealVectorStateSpace::StateType>()->values;
     for (unsigned i = 0; i < space->getDimension(); ++i)
-      values[i] = std::clamp(random_.uniform(centre[i] - distance, centre[i] + distance), bounds.low[i], bounds.high[i]);
+      values[i] =
+          std::clamp(random_.uniform(centre[i] - distance, centre[i] + distance), bounds.low[i], bounds.high[i]);
   }
   void sampleGaussian(ob::State* state, const ob::State* mean, double deviation) override {
     sampleUniformNear(state, mean, 2 * deviation);  // not used by RRT-Connect
@@ -122,7 +123,8 @@ void shortcut(std::vector<Eigen::VectorXd>& path, const ArmWorld& world, std::si
     std::size_t i = random.index(path.size()), j = random.index(path.size());
     if (i > j) std::swap(i, j);
     if (j < i + 2) continue;
-    if (!world.segment(path[i], path[j])) path.erase(path.begin() + static_cast<std::ptrdiff_t>(i + 1), path.begin() + static_cast<std::ptrdiff_t>(j));
+    if (!world.segment(path[i], path[j]))
+      path.erase(path.begin() + static_cast<std::ptrdiff_t>(i + 1), path.begin() + static_cast<std::ptrdiff_t>(j));
   }
   std::vector<Eigen::VectorXd> greedy{path.front()};
   std::size_t at = 0;
@@ -144,7 +146,9 @@ void shortcut(std::vector<Eigen::VectorXd>& path, const ArmWorld& world, std::si
 TransitResult plan_transit(const CollisionChecker& checker, const WorldState& world, std::size_t arm,
                            const Eigen::VectorXd& goal, const TransitOptions& options) {
   const auto started = std::chrono::steady_clock::now();
-  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
+  const auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  };
   TransitResult result;
   const ArmWorld arm_world(checker, world, arm);
   const Eigen::VectorXd start = world.arms.at(arm).q;
@@ -196,9 +200,8 @@ TransitResult plan_transit(const CollisionChecker& checker, const WorldState& wo
   planner->setNearestNeighbors<ompl::NearestNeighborsLinear>();  // GNAT's pivots are drawn from OMPL's own RNG
   planner->setup();
   std::size_t iterations = 0;
-  const ob::PlannerTerminationCondition stop([&] {
-    return ++iterations > options.max_iterations || elapsed() > options.max_seconds;
-  });
+  const ob::PlannerTerminationCondition stop(
+      [&] { return ++iterations > options.max_iterations || elapsed() > options.max_seconds; });
   const ob::PlannerStatus status = planner->solve(stop);
   result.iterations = std::min(iterations, options.max_iterations);
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {

@@ -1,6 +1,7 @@
 #include "artiplan/robot/urdf.hpp"
 
 #include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
 
 #include <cerrno>
 #include <cstring>
@@ -8,7 +9,6 @@
 #include <limits>
 #include <mutex>
 #include <sstream>
-#include <urdf_parser/urdf_parser.h>
 
 namespace artiplan::robot {
 
@@ -48,9 +48,12 @@ Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
 
 std::string joint_type_name(int type) {
   switch (type) {
-    case urdf::Joint::FLOATING: return "floating";
-    case urdf::Joint::PLANAR: return "planar";
-    default: return "unknown";
+    case urdf::Joint::FLOATING:
+      return "floating";
+    case urdf::Joint::PLANAR:
+      return "planar";
+    default:
+      return "unknown";
   }
 }
 
@@ -83,10 +86,18 @@ RobotModel RobotModel::from_file(const std::string& path) {
   return from_string(text.str(), path);
 }
 
-const std::string& RobotModel::name() const { return impl_->model->getName(); }
-const std::string& RobotModel::source() const { return impl_->source; }
-std::string RobotModel::root_link() const { return impl_->model->getRoot() ? impl_->model->getRoot()->name : ""; }
-bool RobotModel::has_link(const std::string& link) const { return impl_->model->getLink(link) != nullptr; }
+const std::string& RobotModel::name() const {
+  return impl_->model->getName();
+}
+const std::string& RobotModel::source() const {
+  return impl_->source;
+}
+std::string RobotModel::root_link() const {
+  return impl_->model->getRoot() ? impl_->model->getRoot()->name : "";
+}
+bool RobotModel::has_link(const std::string& link) const {
+  return impl_->model->getLink(link) != nullptr;
+}
 
 std::vector<std::string> RobotModel::link_names() const {
   std::vector<std::string> names;
@@ -168,8 +179,7 @@ Eigen::Isometry3d RobotModel::pose_at_zero(const std::string& base_link, const s
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   for (urdf::LinkConstSharedPtr current = model.getLink(link); current->name != base_link;) {
     const urdf::JointConstSharedPtr joint = current->parent_joint;
-    if (!joint)
-      throw RobotModelError(where + "'" + base_link + "' is not an ancestor of '" + link + "'");
+    if (!joint) throw RobotModelError(where + "'" + base_link + "' is not an ancestor of '" + link + "'");
     pose = to_isometry(joint->parent_to_joint_origin_transform) * pose;
     current = model.getLink(joint->parent_link_name);
   }

@@ -14,7 +14,9 @@ namespace {
 using artiplan::testing::run_plan_solve;
 using artiplan::testing::slurp;
 
-std::string data(const std::string& name) { return "'" + std::string(ARTIPLAN_TEST_DATA_DIR) + "/robot/" + name + "'"; }
+std::string data(const std::string& name) {
+  return "'" + std::string(ARTIPLAN_TEST_DATA_DIR) + "/robot/" + name + "'";
+}
 
 std::string inputs(const std::string& scene = "scene-table.json") {
   return "--problem " + data("basic-7joints-90.pddl") + " --plan " + data("plan-7.txt") + " --object " +
@@ -87,9 +89,9 @@ TEST(CliTargets, WritesToStandardOutputWithoutOutputOption) {
 
 TEST(CliTargets, ExplicitDomainAndRobot) {
   const std::string source = ARTIPLAN_SOURCE_DIR;
-  const auto result = run_plan_solve("targets " + inputs() + " --domain '" + source +
-                                     "/domains/articulated/basic-domain.pddl' --robot '" + source +
-                                     "/robots/baxter.urdf'");
+  const auto result =
+      run_plan_solve("targets " + inputs() + " --domain '" + source +
+                     "/domains/articulated/basic-domain.pddl' --robot '" + source + "/robots/baxter.urdf'");
   EXPECT_EQ(result.exit_code, 0) << result.err;
 }
 

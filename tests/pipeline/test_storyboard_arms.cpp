@@ -13,7 +13,8 @@ TEST(StoryboardArms, EveryStepShowsBothArmsFromAbove) {
   const robot::Scene scene;
   const auto model = robot::RobotModel::from_file(std::string(ARTIPLAN_SOURCE_DIR) + "/robots/baxter.urdf");
   const auto arms = robot::make_arms(model, scene);
-  const auto geometry = robot::load_collision_geometry(std::string(ARTIPLAN_SOURCE_DIR) + "/robots/baxter_collision.json");
+  const auto geometry =
+      robot::load_collision_geometry(std::string(ARTIPLAN_SOURCE_DIR) + "/robots/baxter_collision.json");
   const articulated::ArticulatedObject object{{0.2, 0.2, 0.2}, {-0.05, -0.35, 90}};
   const std::vector<double> initial{0, 0, 0};
   std::vector<articulated::DecodedStep> steps(1);

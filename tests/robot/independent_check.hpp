@@ -5,12 +5,11 @@
 //   contact here is a real contact there), with its own segment–segment distance.
 // - Motion: the trajectory JSON sampled densely in time with cubic Hermite interpolation, as a controller would;
 //   the object is moved by the grippers (a closed gripper drags the link it holds), not by the planner's schedule.
-#include <nlohmann/json.hpp>
-
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -130,7 +129,8 @@ struct Sampler {
                 (-2 * s * s * s + 3 * s * s) * p1 + (s * s * s - s * s) * h * v1;
       } else if (derivative == 1) {
         value = ((6 * s * s - 6 * s) * p0 + (3 * s * s - 4 * s + 1) * h * v0 + (-6 * s * s + 6 * s) * p1 +
-                 (3 * s * s - 2 * s) * h * v1) / h;
+                 (3 * s * s - 2 * s) * h * v1) /
+                h;
       } else {
         value = ((12 * s - 6) * p0 + (6 * s - 4) * h * v0 + (-12 * s + 6) * p1 + (6 * s - 2) * h * v1) / (h * h);
       }
@@ -265,10 +265,10 @@ inline Verdict check_trajectory(const nlohmann::json& document, World world, dou
 /// Limits and continuity of the emitted knots: velocities within the arm's limits, accelerations (from the
 /// Hermite pieces) within the bound, and positions/velocities continuous (same knot values at equal times).
 struct LimitsVerdict {
-  double worst_velocity_ratio = 0;      ///< max |v| / limit over knots and dense samples
-  double worst_acceleration = 0;        ///< rad/s²
-  double worst_limit_violation = 0;     ///< rad beyond a position limit
-  double worst_position_jump = 0;       ///< between consecutive knots at the same time
+  double worst_velocity_ratio = 0;   ///< max |v| / limit over knots and dense samples
+  double worst_acceleration = 0;     ///< rad/s²
+  double worst_limit_violation = 0;  ///< rad beyond a position limit
+  double worst_position_jump = 0;    ///< between consecutive knots at the same time
 };
 inline LimitsVerdict check_limits(const nlohmann::json& document, double dt = 0.002) {
   LimitsVerdict verdict;
@@ -279,10 +279,10 @@ inline LimitsVerdict check_limits(const nlohmann::json& document, double dt = 0.
     for (std::size_t k = 0; k + 1 < points.size(); ++k)
       if (points[k + 1]["t"].get<double>() - points[k]["t"].get<double>() <= 1e-12)
         for (std::size_t j = 0; j < points[k]["positions"].size(); ++j) {
-          verdict.worst_position_jump =
-              std::max({verdict.worst_position_jump,
-                        std::abs(points[k + 1]["positions"][j].get<double>() - points[k]["positions"][j].get<double>()),
-                        std::abs(points[k + 1]["velocities"][j].get<double>() - points[k]["velocities"][j].get<double>())});
+          verdict.worst_position_jump = std::max(
+              {verdict.worst_position_jump,
+               std::abs(points[k + 1]["positions"][j].get<double>() - points[k]["positions"][j].get<double>()),
+               std::abs(points[k + 1]["velocities"][j].get<double>() - points[k]["velocities"][j].get<double>())});
         }
     for (double t = 0; t <= sampler.times.back(); t += dt) {
       const Eigen::VectorXd q = sampler.at(a, t), v = sampler.at(a, t, 1), acc = sampler.at(a, t, 2);

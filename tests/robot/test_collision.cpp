@@ -9,7 +9,9 @@
 namespace artiplan::robot {
 namespace {
 
-std::string geometry_path() { return std::string(ARTIPLAN_SOURCE_DIR) + "/robots/baxter_collision.json"; }
+std::string geometry_path() {
+  return std::string(ARTIPLAN_SOURCE_DIR) + "/robots/baxter_collision.json";
+}
 
 struct Fixture {
   Scene scene;
@@ -59,8 +61,9 @@ TEST(Collision, BadGeometryIsALocatedError) {
                          "arm": [{"name": "a", "frame": "s0", "box": [1, -1, 1]}]})")
                 .find("arm[0] (a).box: sizes must be positive"),
             std::string::npos);
-  EXPECT_NE(error_of(R"({"format": "artiplan-collision", "version": 1, "arm": [], "colour": 1})").find("colour: unknown"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(R"({"format": "artiplan-collision", "version": 1, "arm": [], "colour": 1})").find("colour: unknown"),
+      std::string::npos);
   // A frame that is not on the chain is found when the checker is built.
   Fixture f;
   CollisionGeometry bad = f.geometry;

@@ -252,7 +252,8 @@ TEST(Motion, TransitFailureSaysWhy) {
 
 TEST(Motion, FailuresNameTheStepTheArmAndThePhase) {
   const MotionFailure failure{3, "left", "transit", "the goal configuration collides: left.wrist touches right.hand"};
-  EXPECT_EQ(failure.describe(), "step 3: left arm, transit: the goal configuration collides: left.wrist touches right.hand");
+  EXPECT_EQ(failure.describe(),
+            "step 3: left arm, transit: the goal configuration collides: left.wrist touches right.hand");
 }
 
 TEST(Motion, TrajectoryWritersAgree) {
@@ -266,7 +267,8 @@ TEST(Motion, TrajectoryWritersAgree) {
   EXPECT_EQ(svg.rfind("<svg", 0), 0u);
   EXPECT_NE(svg.find("left arm"), std::string::npos);
   EXPECT_NE(svg.find("right arm"), std::string::npos);
-  EXPECT_EQ(static_cast<std::size_t>(std::count_if(svg.begin(), svg.end(), [](char c) { return c == '\n'; })) > 30, true);
+  EXPECT_EQ(static_cast<std::size_t>(std::count_if(svg.begin(), svg.end(), [](char c) { return c == '\n'; })) > 30,
+            true);
   const auto document = nlohmann::json::parse(write_trajectory_json(trajectory, "baxter"));
   EXPECT_EQ(document["format"], "artiplan-trajectory");
   EXPECT_EQ(document["arms"][0]["joints"][0], "left_s0");

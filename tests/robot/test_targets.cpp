@@ -62,7 +62,9 @@ struct Fixture {
     }
     return result;
   }
-  const KinematicChain& chain_of(const std::string& arm) const { return arm == arms[0].name ? arms[0].chain : arms[1].chain; }
+  const KinematicChain& chain_of(const std::string& arm) const {
+    return arm == arms[0].name ? arms[0].chain : arms[1].chain;
+  }
 };
 
 void expect_pose_is_fk(const KinematicChain& chain, const GripperPose& pose, const Eigen::VectorXd& q) {

@@ -21,12 +21,12 @@ struct ArmFootprint {
 };
 
 struct StoryboardPanel {
-  std::string title;                  ///< e.g. "step 3: j4 +90°"
-  std::vector<double> absolute_deg;   ///< the configuration drawn
-  std::size_t joint = 0;              ///< the joint about to turn (1-based), 0 for none
-  int direction = 0;                  ///< +1 counter-clockwise, -1 clockwise
-  bool replanned = false;             ///< drawn with a marker: a replan happened before this step
-  std::vector<ArmFootprint> arms;     ///< the arms at the step's grasp, from above (may be empty)
+  std::string title;                 ///< e.g. "step 3: j4 +90°"
+  std::vector<double> absolute_deg;  ///< the configuration drawn
+  std::size_t joint = 0;             ///< the joint about to turn (1-based), 0 for none
+  int direction = 0;                 ///< +1 counter-clockwise, -1 clockwise
+  bool replanned = false;            ///< drawn with a marker: a replan happened before this step
+  std::vector<ArmFootprint> arms;    ///< the arms at the step's grasp, from above (may be empty)
 };
 
 /// Panels for a plan: its steps from `initial_absolute`, then the configuration reached.

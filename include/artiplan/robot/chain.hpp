@@ -17,8 +17,8 @@ struct ChainJoint {
   /// joint, to this joint's frame; fixed joints in between are folded in.
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit vector in the joint frame
-  double lower = 0;  ///< rad or m; -inf for a continuous joint
-  double upper = 0;  ///< rad or m; +inf for a continuous joint
+  double lower = 0;                                 ///< rad or m; -inf for a continuous joint
+  double upper = 0;                                 ///< rad or m; +inf for a continuous joint
   double max_velocity = 0;  ///< rad/s or m/s from the URDF's <limit velocity>; 0 when none is given
   [[nodiscard]] bool limited() const { return type != Type::continuous; }
 };

@@ -30,17 +30,17 @@ struct CollisionShape {
   /// "tip", or a frame of `tip_frames`. Body shapes: the robot base frame (empty).
   std::string frame;
   Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();  ///< the shape's centre and axes in its frame
-  int finger = 0;      ///< +1 / -1: moves with the l / r finger (along ±y by the finger travel when open); 0: rigid
-  bool body = true;    ///< checked against the robot's body (the SRDF's enabled arm–torso pairs)
+  int finger = 0;    ///< +1 / -1: moves with the l / r finger (along ±y by the finger travel when open); 0: rigid
+  bool body = true;  ///< checked against the robot's body (the SRDF's enabled arm–torso pairs)
   /// The radius of a sphere about the shape's centre that holds it.
   [[nodiscard]] double bounding_radius() const;
 };
 
 struct CollisionGeometry {
   std::string robot;
-  std::map<std::string, Eigen::Isometry3d> tip_frames;  ///< name → pose in the tip (gripper endpoint) frame
-  double finger_travel = 0;                             ///< m each finger moves out from closed to open
-  std::vector<CollisionShape> arm;                      ///< the same for every arm
+  std::map<std::string, Eigen::Isometry3d> tip_frames;            ///< name → pose in the tip (gripper endpoint) frame
+  double finger_travel = 0;                                       ///< m each finger moves out from closed to open
+  std::vector<CollisionShape> arm;                                ///< the same for every arm
   std::map<std::string, std::vector<CollisionShape>> fingertips;  ///< per arm name, added to `arm`
   /// Pairs (shape of the first arm, shape of the second) never checked: neighbours at the shoulders.
   std::vector<std::pair<std::string, std::string>> arm_arm_disabled;

@@ -52,11 +52,15 @@ class ExecutabilityTest {
   /// The first joint that no assignment can turn in this configuration (1-based; in every_link mode the first link
   /// no arm can grasp), or nothing.
   std::optional<std::size_t> blocked_joint(const std::vector<double>& absolute_deg);
+  /// Accepts this configuration from now on, whatever the arms can do there: the configuration the object is in
+  /// (a plan has to start from it, and the first rotation is checked by plan_motions).
+  void accept_always(const std::vector<double>& absolute_deg);
   [[nodiscard]] const ExecutabilityStatistics& statistics() const { return statistics_; }
 
  private:
   using PoseKey = std::tuple<std::size_t, long, long, long>;  // arm, x mm, y mm, yaw in tenths of a degree mod 180
   std::optional<Eigen::VectorXd> grasp(std::size_t arm, const LinkGrasp& pose);
+  static std::vector<long> key_of(const std::vector<double>& absolute_deg);
 
   std::vector<Arm> arms_;
   Scene scene_;

@@ -37,19 +37,19 @@ struct MotionFailure {
 };
 
 struct MotionStatistics {
-  std::size_t transits = 0;          ///< free transits made
-  std::size_t planned_transits = 0;  ///< of which the straight line collided and RRT-Connect planned one
+  std::size_t transits = 0;            ///< free transits made
+  std::size_t planned_transits = 0;    ///< of which the straight line collided and RRT-Connect planned one
   std::uint64_t collision_checks = 0;  ///< states checked, waypoint checks of plan_targets included
   std::uint64_t motion_checks = 0;     ///< of which in the motion phase (segments, transits)
-  double collision_seconds = 0;           ///< time spent in motion checks and transit planning
-  std::vector<double> step_seconds;       ///< per step: targets excluded, motions and their checks
-  double targets_seconds = 0;             ///< plan_targets with its waypoint collision checks
+  double collision_seconds = 0;        ///< time spent in motion checks and transit planning
+  std::vector<double> step_seconds;    ///< per step: targets excluded, motions and their checks
+  double targets_seconds = 0;          ///< plan_targets with its waypoint collision checks
 };
 
 struct MotionResult {
   TargetsResult targets;
-  Trajectory trajectory;                 ///< up to the first failure
-  std::vector<MotionFailure> failures;   ///< empty when the whole plan can be executed
+  Trajectory trajectory;                ///< up to the first failure
+  std::vector<MotionFailure> failures;  ///< empty when the whole plan can be executed
   MotionStatistics statistics;
   [[nodiscard]] bool ok() const { return targets.feasible() && failures.empty(); }
   /// Every reason the plan cannot be executed, one per line (infeasible targets, then motion failures).

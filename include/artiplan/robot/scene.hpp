@@ -20,9 +20,9 @@ class SceneError : public std::runtime_error {
 
 /// A planar frame lying on a horizontal surface: origin (metres) and heading (degrees) in the robot base frame.
 struct TableFrame {
-  double x = 0.65;      ///< the object's table frame sits 0.65 m in front of `base` ...
+  double x = 0.65;  ///< the object's table frame sits 0.65 m in front of `base` ...
   double y = 0.0;
-  double z = -0.155;    ///< ... on the table top, 0.155 m below `base` (Gazebo cafe table: 0.775 − 0.93)
+  double z = -0.155;  ///< ... on the table top, 0.155 m below `base` (Gazebo cafe table: 0.775 − 0.93)
   double yaw_deg = 0.0;
   /// The table top's extent in this frame (metres) and its thickness, for the collision model. The default is a
   /// generous table in front of the robot.

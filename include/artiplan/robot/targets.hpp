@@ -86,10 +86,10 @@ const char* to_string(FailureReason reason);
 
 struct ArmFailure {
   std::string arm;
-  std::string role;       ///< "holding" or "rotating"
+  std::string role;  ///< "holding" or "rotating"
   std::size_t link = 0;
   WaypointKind waypoint = WaypointKind::grasp;
-  std::size_t waypoint_index = 0;  ///< 0-based among the role's waypoints (0 for holding)
+  std::size_t waypoint_index = 0;                      ///< 0-based among the role's waypoints (0 for holding)
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< the target pose that failed (base frame)
   double yaw_deg = 0;
   FailureReason reason = FailureReason::out_of_reach;

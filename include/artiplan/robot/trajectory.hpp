@@ -16,16 +16,16 @@
 namespace artiplan::robot {
 
 struct TrajectoryLimits {
-  double acceleration = 2.0;    ///< rad/s² for every joint (MoveIt's Baxter configuration uses 2.0)
-  double velocity_scale = 1.0;  ///< fraction of the URDF velocity limits used
-  double gripper_seconds = 1.0; ///< both arms still while a gripper opens or closes
+  double acceleration = 2.0;      ///< rad/s² for every joint (MoveIt's Baxter configuration uses 2.0)
+  double velocity_scale = 1.0;    ///< fraction of the URDF velocity limits used
+  double gripper_seconds = 1.0;   ///< both arms still while a gripper opens or closes
   double default_velocity = 1.0;  ///< rad/s for a joint whose URDF gives no velocity limit
 };
 
 struct TrajectoryPoint {
-  double time = 0;                         ///< s from the start
-  std::vector<Eigen::VectorXd> positions;  ///< per arm
-  std::vector<Eigen::VectorXd> velocities; ///< per arm
+  double time = 0;                          ///< s from the start
+  std::vector<Eigen::VectorXd> positions;   ///< per arm
+  std::vector<Eigen::VectorXd> velocities;  ///< per arm
 };
 
 struct GripperEvent {
@@ -58,7 +58,8 @@ struct Trajectory {
 class TrajectoryBuilder {
  public:
   /// Starts with the arms at rest at `start` (per arm).
-  TrajectoryBuilder(const std::vector<Arm>& arms, const std::vector<Eigen::VectorXd>& start, TrajectoryLimits limits = {});
+  TrajectoryBuilder(const std::vector<Arm>& arms, const std::vector<Eigen::VectorXd>& start,
+                    TrajectoryLimits limits = {});
   /// Moves every arm in a straight line to `to` (per arm), from rest to rest, all joints arriving together.
   void move(const std::vector<Eigen::VectorXd>& to, const TrajectorySegment& label);
   /// Opens or closes one arm's gripper; both arms wait gripper_seconds.

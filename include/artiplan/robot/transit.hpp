@@ -25,9 +25,9 @@ struct TransitOptions {
 
 struct TransitResult {
   bool ok = false;
-  bool straight = false;               ///< the straight segment was free; no planning needed
-  std::vector<Eigen::VectorXd> path;   ///< from start to goal inclusive (two entries when straight)
-  std::string reason;                  ///< why not, when not ok
+  bool straight = false;              ///< the straight segment was free; no planning needed
+  std::vector<Eigen::VectorXd> path;  ///< from start to goal inclusive (two entries when straight)
+  std::string reason;                 ///< why not, when not ok
   std::size_t iterations = 0;
   double seconds = 0;
 };
