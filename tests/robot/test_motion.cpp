@@ -59,7 +59,8 @@ struct ThreeLinks {
 };
 
 const MotionResult& three_link_result() {
-  static const MotionResult result = ThreeLinks{}.plan();
+  static const ThreeLinks fixture;
+  static const MotionResult result = fixture.plan();
   return result;
 }
 
