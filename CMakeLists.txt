@@ -75,6 +75,9 @@ if(ARTIPLAN_WITH_PERCEPTION AND ARTIPLAN_WITH_ROBOT)
   endif()
 endif()
 
+# ---- Baxter's ROS 1 interface: optional, ON when Debian's ROS 1 packages are found (src/ros/CMakeLists.txt)
+add_subdirectory(src/ros)
+
 if(ARTIPLAN_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()
@@ -105,4 +108,5 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/artiplanConfig.cmake ${CMAKE_CURRENT_B
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/artiplan)
 
 message(STATUS "artiplan ${PROJECT_VERSION}: perception=${ARTIPLAN_WITH_PERCEPTION} robot=${ARTIPLAN_WITH_ROBOT} "
+               "ros=${ARTIPLAN_WITH_ROS} "
                "sanitize=${ARTIPLAN_SANITIZE}")

@@ -39,6 +39,11 @@ if(ARTIPLAN_HAVE_PIPELINE)
   artiplan_tests(pipeline DEPENDS artiplan::pipeline)
 endif()
 
+# Baxter's ROS interface, against a real rosmaster (only when artiplan::ros is built).
+if(TARGET artiplan_ros)
+  add_subdirectory(ros)
+endif()
+
 # The CLI is tested through its own scripted cases (exit codes, outputs).
 if(ARTIPLAN_BUILD_TOOLS)
   add_subdirectory(cli)
