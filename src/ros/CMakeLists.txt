@@ -74,3 +74,6 @@ install(TARGETS artiplan_node RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS artiplan_node RUNTIME DESTINATION ${CMAKE_INSTALL_LIBDIR}/artiplan_ros)
 install(FILES ${PROJECT_SOURCE_DIR}/tools/ros/package.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/artiplan_ros)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/tools/ros/launch DESTINATION ${CMAKE_INSTALL_DATADIR}/artiplan_ros)
+# roslaunch (catkin_find) looks for nodes in lib/<package>/ only under prefixes marked with an empty .catkin file.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/catkin_marker/.catkin "")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/catkin_marker/.catkin DESTINATION .)

@@ -131,18 +131,20 @@ TEST(RosNode, ReachesTheGoalReplansAfterADisturbanceAndSendsTheTargetsAsTrajecto
   EXPECT_EQ(logged, run.result.executed_steps);
   const std::map<std::string, double> velocity{{"s0", 1.5}, {"s1", 1.5}, {"e0", 1.5}, {"e1", 1.5},
                                                {"w0", 4.0}, {"w1", 4.0}, {"w2", 4.0}};  // Baxter's URDF
+  EXPECT_GE(run.result.executed_steps, 3U);
   for (const RecordedGoal& goal : baxter.goals()) {
     const JointTrajectory& t = goal.trajectory;
     ASSERT_EQ(t.positions.size(), t.times_s.size());
     for (std::size_t i = 0; i < t.positions.size(); ++i) {
       recorded[goal.arm].push_back(t.positions[i]);
-      // Times grow, and no joint is asked to move faster than its limit (from the previous point of the goal).
+      // Times grow, and no joint is asked to move faster than its limit (from the previous point of the goal; the
+      // tolerance covers ros::Duration's rounding to nanoseconds).
       if (i == 0) continue;
       const double dt = t.times_s[i] - t.times_s[i - 1];
       ASSERT_GT(dt, 0);
       for (std::size_t j = 0; j < t.joint_names.size(); ++j)
         EXPECT_LE(std::abs(t.positions[i][j] - t.positions[i - 1][j]) / dt,
-                  velocity.at(t.joint_names[j].substr(t.joint_names[j].size() - 2)) + 1e-9)
+                  velocity.at(t.joint_names[j].substr(t.joint_names[j].size() - 2)) * (1 + 1e-6))
             << t.joint_names[j];
     }
   }

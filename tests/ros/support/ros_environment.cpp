@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <filesystem>
@@ -61,7 +62,9 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::vect
   for (char** e = environ; *e != nullptr; ++e) environment.emplace_back(*e);
   for (const std::string& extra : extra_environment) {
     const std::string key = extra.substr(0, extra.find('=') + 1);
-    std::erase_if(environment, [&](const std::string& e) { return e.rfind(key, 0) == 0; });
+    environment.erase(std::remove_if(environment.begin(), environment.end(),
+                                     [&](const std::string& e) { return e.rfind(key, 0) == 0; }),
+                      environment.end());
     environment.push_back(extra);
   }
   std::vector<char*> args, envp;
