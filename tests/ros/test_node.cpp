@@ -31,6 +31,12 @@ pipeline::LoopConfig three_links() {
   return config;
 }
 
+// Every test here runs against the master.
+class RosNode : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { start_master(); }
+};
+
 // The node as a child process, its parameters set on the master first (as a launch file would).
 struct NodeUnderTest {
   std::string name;
@@ -77,7 +83,7 @@ std::vector<double> joints_of(const json& joints, const std::vector<std::string>
   return q;
 }
 
-TEST(RosNode, ReachesTheGoalReplansAfterADisturbanceAndSendsTheTargetsAsTrajectories) {
+TEST_F(RosNode, ReachesTheGoalReplansAfterADisturbanceAndSendsTheTargetsAsTrajectories) {
   const pipeline::LoopConfig config = three_links();
   FakeBaxterOptions options;
   options.disturbances.push_back({1, 3, -90});  // after the first rotation, l3 is knocked back by 90°
@@ -171,7 +177,7 @@ GoalRun run_failing(const std::string& tag, FakeBaxterOptions options) {
   return run;
 }
 
-TEST(RosNode, FailsClearlyWhenTheCameraIsSilent) {
+TEST_F(RosNode, FailsClearlyWhenTheCameraIsSilent) {
   FakeBaxterOptions options;
   options.ros.camera = false;
   const GoalRun run = run_failing("silent", options);
@@ -179,7 +185,7 @@ TEST(RosNode, FailsClearlyWhenTheCameraIsSilent) {
       << run.result.message;
 }
 
-TEST(RosNode, FailsClearlyWhenATrajectoryServerIsMissing) {
+TEST_F(RosNode, FailsClearlyWhenATrajectoryServerIsMissing) {
   FakeBaxterOptions options;
   options.ros.trajectory_servers = false;
   const GoalRun run = run_failing("noserver", options);
@@ -187,7 +193,7 @@ TEST(RosNode, FailsClearlyWhenATrajectoryServerIsMissing) {
       << run.result.message;
 }
 
-TEST(RosNode, FailsClearlyWhenTheRobotIsNotEnabled) {
+TEST_F(RosNode, FailsClearlyWhenTheRobotIsNotEnabled) {
   FakeBaxterOptions options;
   options.ros.enabled = false;
   const GoalRun run = run_failing("disabled", options);
@@ -195,7 +201,7 @@ TEST(RosNode, FailsClearlyWhenTheRobotIsNotEnabled) {
       << run.result.message;
 }
 
-TEST(RosNode, ExitsWithAClearMessageWhenTheMasterIsUnreachable) {
+TEST_F(RosNode, ExitsWithAClearMessageWhenTheMasterIsUnreachable) {
   const std::string nowhere = "http://127.0.0.1:" + std::to_string(free_port());
   ChildProcess node({ARTIPLAN_NODE_PATH}, {"ROS_MASTER_URI=" + nowhere});
   const std::optional<int> code = node.wait(10);
@@ -204,7 +210,7 @@ TEST(RosNode, ExitsWithAClearMessageWhenTheMasterIsUnreachable) {
   EXPECT_NE(node.output().find("no ROS master at " + nowhere), std::string::npos) << node.output();
 }
 
-TEST(RosNode, ExitsWithBadInputWhenAParameterIsMissing) {
+TEST_F(RosNode, ExitsWithBadInputWhenAParameterIsMissing) {
   ChildProcess node({ARTIPLAN_NODE_PATH, "__name:=artiplan_node_unset"});
   const std::optional<int> code = node.wait(10);
   ASSERT_TRUE(code.has_value());

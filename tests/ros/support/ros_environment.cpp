@@ -126,10 +126,16 @@ std::string ChildProcess::output() const {
 
 namespace {
 
-// One master for the test binary's process, on a port of its own: tests run in parallel under CTest.
+// One master for the test binary's process, on a port of its own (tests run in parallel under CTest), started by
+// the first test that needs it and stopped after the last test.
 class MasterEnvironment : public ::testing::Environment {
  public:
-  void SetUp() override {
+  static MasterEnvironment& instance() {
+    static MasterEnvironment* environment = new MasterEnvironment;  // owned by gtest once registered
+    return *environment;
+  }
+  void start() {
+    if (master_) return;
     const int port = free_port();
     uri = "http://127.0.0.1:" + std::to_string(port);
     ::setenv("ROS_MASTER_URI", uri.c_str(), 1);
@@ -150,9 +156,11 @@ class MasterEnvironment : public ::testing::Environment {
     spinner_->start();
   }
   void TearDown() override {
-    spinner_.reset();
-    ::ros::shutdown();
-    master_.reset();
+    if (master_) {
+      spinner_.reset();
+      ::ros::shutdown();
+      master_.reset();
+    }
     std::error_code ignored;
     std::filesystem::remove_all(scratch_directory(), ignored);
   }
@@ -164,10 +172,14 @@ class MasterEnvironment : public ::testing::Environment {
 
 }  // namespace
 
+void start_master() {
+  MasterEnvironment::instance().start();
+}
+
 }  // namespace artiplan::ros::testing
 
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
-  ::testing::AddGlobalTestEnvironment(new artiplan::ros::testing::MasterEnvironment);
+  ::testing::AddGlobalTestEnvironment(&artiplan::ros::testing::MasterEnvironment::instance());
   return RUN_ALL_TESTS();
 }

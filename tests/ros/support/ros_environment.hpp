@@ -1,6 +1,6 @@
 #pragma once
-// The tests' ROS world: a rosmaster of their own on a free loopback port (started before the first test, stopped
-// after the last), this process initialised against it, and the node under test run as a child process.
+// The tests' ROS world: a rosmaster of their own on a free loopback port (started by the first test that needs it,
+// stopped after the last), this process initialised against it, and the node under test run as a child process.
 
 #include <optional>
 #include <string>
@@ -11,7 +11,9 @@ namespace artiplan::ros::testing {
 /// A TCP port on 127.0.0.1 that nothing listens on right now.
 int free_port();
 
-/// The master's URI (valid once the environment is set up).
+/// Starts the tests' master (once per process; it stops after the last test) and initialises this process on it.
+void start_master();
+/// The master's URI (valid once started).
 const std::string& master_uri();
 
 /// A child process with its stderr (and stdout) in a file; killed, if still running, when destroyed.
