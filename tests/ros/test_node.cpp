@@ -43,11 +43,15 @@ struct NodeUnderTest {
   std::string report;
   std::unique_ptr<ChildProcess> process;
 
-  explicit NodeUnderTest(const std::string& tag, double timeout_s = 1.5) : name("/artiplan_node_" + tag) {
+  explicit NodeUnderTest(const std::string& tag, double timeout_s = 1.5, bool camera_info = false)
+      : name("/artiplan_node_" + tag) {
     report = std::filesystem::temp_directory_path() / ("artiplan-ros-report-" + tag + "-" + std::to_string(::getpid()));
     std::filesystem::remove_all(report);
     set_parameter(name + "/object", source + "/tests/data/pipeline/three_links.json");
-    set_parameter(name + "/camera", source + "/tests/data/pipeline/camera_wide.json");
+    // With CameraInfo, the camera file's intrinsics and image size are wrong: only the calibration makes it work.
+    set_parameter(name + "/camera", camera_info ? source + "/tests/ros/data/camera_uncalibrated.json"
+                                                : source + "/tests/data/pipeline/camera_wide.json");
+    if (camera_info) set_parameter(name + "/camera_info_topic", std::string("/cameras/head_camera/camera_info"));
     set_parameter(name + "/scene", source + "/tests/data/pipeline/scene_near.json");
     set_parameter(name + "/robot", source + "/robots/baxter.urdf");
     set_parameter(name + "/domains", source + "/domains");
@@ -87,8 +91,14 @@ TEST_F(RosNode, ReachesTheGoalReplansAfterADisturbanceAndSendsTheTargetsAsTrajec
   const pipeline::LoopConfig config = three_links();
   FakeBaxterOptions options;
   options.disturbances.push_back({1, 3, -90});  // after the first rotation, l3 is knocked back by 90°
+  CameraCalibration calibration;                // the camera's true intrinsics, as the camera would publish them
+  calibration.width = config.camera.width;
+  calibration.height = config.camera.height;
+  calibration.k = {config.camera.fx, 0, config.camera.cx, 0, config.camera.fy, config.camera.cy, 0, 0, 1};
+  calibration.d.assign(config.camera.distortion.begin(), config.camera.distortion.end());
+  options.ros.camera_info = calibration;
   FakeBaxter baxter(config, {0, 90, 180}, options);
-  NodeUnderTest node("e2e");
+  NodeUnderTest node("e2e", 1.5, true);
   const GoalRun run = node.run({90, 0, 270}, 60);
 
   ASSERT_TRUE(run.answered) << node.process->output();

@@ -5,6 +5,7 @@
 #include <control_msgs/FollowJointTrajectoryAction.h>
 #include <control_msgs/GripperCommandAction.h>
 #include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
 
 #include <atomic>
 #include <mutex>
@@ -23,7 +24,7 @@ struct BaxterStandIn::Impl {
   StandInOptions options;
   StandInHooks hooks;
   ::ros::NodeHandle handle;
-  ::ros::Publisher state_publisher, image_publisher;
+  ::ros::Publisher state_publisher, image_publisher, info_publisher;
   std::vector<std::unique_ptr<TrajectoryServer>> trajectory_servers;
   std::vector<std::unique_ptr<GripperServer>> gripper_servers;
   mutable std::mutex mutex;
@@ -109,6 +110,16 @@ BaxterStandIn::BaxterStandIn(StandInOptions options, StandInHooks hooks) : impl_
       });
       server->start();
     }
+  }
+  if (d.options.camera_info) {
+    d.info_publisher = d.handle.advertise<sensor_msgs::CameraInfo>("/cameras/head_camera/camera_info", 1, true);
+    sensor_msgs::CameraInfo info;
+    info.width = static_cast<unsigned>(d.options.camera_info->width);
+    info.height = static_cast<unsigned>(d.options.camera_info->height);
+    for (std::size_t i = 0; i < 9; ++i) info.K[i] = d.options.camera_info->k[i];
+    info.D = d.options.camera_info->d;
+    info.distortion_model = "plumb_bob";
+    d.info_publisher.publish(info);
   }
   if (d.options.camera) {
     d.image_publisher = d.handle.advertise<sensor_msgs::Image>("/cameras/head_camera/image", 2);

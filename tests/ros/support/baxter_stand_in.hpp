@@ -1,12 +1,13 @@
 #pragma once
 // The ROS side of the tests' stand-in for Baxter (C++17, as it includes ROS headers): /robot/state, both limbs'
 // FollowJointTrajectory servers (every goal recorded; accepted when its joints are the limb's), both grippers'
-// GripperCommand servers, and the head camera publishing at 20 Hz. What the goals do to the world is the hooks'
-// business (fake_baxter.hpp).
+// GripperCommand servers, and the head camera publishing at 20 Hz (and its CameraInfo when given). What the goals do to
+// the world is the hooks' business (fake_baxter.hpp).
 
 #include <functional>
 #include <memory>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,8 @@ struct StandInOptions {
   bool trajectory_servers = true;
   bool gripper_servers = true;
   bool camera = true;
+  /// Published latched on /cameras/head_camera/camera_info when given.
+  std::optional<CameraCalibration> camera_info;
   std::vector<std::string> arms{"left", "right"};
 };
 
