@@ -10,7 +10,8 @@ cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs" --timeout 600
 if [ "${ARTIPLAN_SKIP_SANITIZERS:-0}" != 1 ]; then
   # -O1 with line tables only: about half the compile time of -O2 -g, asserts on, stack traces still name lines.
-  # Without ROS: Debian's ROS libraries are not instrumented, and the ROS tests run in the Release build.
+  # Without ROS (docs/ros.md): Debian's ROS libraries are not instrumented and its heavy headers would cost CI
+  # minutes a second time; the ROS tests run in the Release build above.
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" -DARTIPLAN_SANITIZE=ON \
     -DARTIPLAN_BUILD_BENCHMARKS=OFF -DARTIPLAN_WITH_ROS=OFF
   cmake --build build-asan -j"$jobs"

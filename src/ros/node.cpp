@@ -146,6 +146,9 @@ class Node : public pipeline::LoopObserver {
     step.agrees = entry.agrees;
     step.replanned = entry.replanned;
     interface_->publish_step(step);
+    // A cancelled goal stops between steps: the arms are never left holding the object.
+    if (interface_->cancel_requested())
+      throw RosError(RosError::Kind::cancelled, "the goal was cancelled after step " + std::to_string(entry.step));
   }
 
  private:

@@ -43,7 +43,7 @@ struct NodeUnderTest {
   std::string report;
   std::unique_ptr<ChildProcess> process;
 
-  explicit NodeUnderTest(const std::string& tag, double timeout_s = 1.5, bool camera_info = false)
+  explicit NodeUnderTest(const std::string& tag, double timeout_s, bool camera_info = false)
       : name("/artiplan_node_" + tag) {
     report = std::filesystem::temp_directory_path() / ("artiplan-ros-report-" + tag + "-" + std::to_string(::getpid()));
     std::filesystem::remove_all(report);
@@ -66,13 +66,13 @@ struct NodeUnderTest {
     process->stop();
     std::filesystem::remove_all(report);
   }
-  GoalRun run(const std::vector<double>& goal_deg, double deadline_s) {
+  GoalRun run(const std::vector<double>& goal_deg, double deadline_s, bool cancel_after_first_step = false) {
     NodeClient client(name);
     if (!client.wait_for_server(10)) {
       ADD_FAILURE() << "the node offers no " << name << "/execute_goal:\n" << process->output();
       return {};
     }
-    return client.execute(goal_deg, deadline_s);
+    return client.execute(goal_deg, deadline_s, cancel_after_first_step);
   }
 };
 
@@ -98,7 +98,7 @@ TEST_F(RosNode, ReachesTheGoalReplansAfterADisturbanceAndSendsTheTargetsAsTrajec
   calibration.d.assign(config.camera.distortion.begin(), config.camera.distortion.end());
   options.ros.camera_info = calibration;
   FakeBaxter baxter(config, {0, 90, 180}, options);
-  NodeUnderTest node("e2e", 1.5, true);
+  NodeUnderTest node("e2e", 5, true);
   const GoalRun run = node.run({90, 0, 270}, 60);
 
   ASSERT_TRUE(run.answered) << node.process->output();
@@ -172,11 +172,29 @@ TEST_F(RosNode, ReachesTheGoalReplansAfterADisturbanceAndSendsTheTargetsAsTrajec
   }
 }
 
+TEST_F(RosNode, ACancelledGoalStopsAfterTheCurrentStep) {
+  const pipeline::LoopConfig config = three_links();
+  FakeBaxter baxter(config, {0, 90, 180});
+  NodeUnderTest node("cancel", 5);
+  const GoalRun run = node.run({90, 0, 270}, 30, true);
+  ASSERT_TRUE(run.answered);
+  EXPECT_EQ(run.state, "PREEMPTED") << run.result.message;
+  // The cancel travels while the next step may already run: the node stops after the step it is in.
+  const std::string said = "the goal was cancelled after step ";
+  const std::size_t at = run.result.message.find(said);
+  ASSERT_NE(at, std::string::npos) << run.result.message;
+  const std::size_t stopped_after = std::stoul(run.result.message.substr(at + said.size()));
+  EXPECT_GE(stopped_after, 1U);
+  EXPECT_EQ(baxter.rotations(), stopped_after);
+  ASSERT_FALSE(run.plans.empty());
+  EXPECT_LT(stopped_after, run.plans[0].actions.size()) << "the goal was not cut short";
+}
+
 // Each failure ends the goal with a message naming what is missing, well within the deadline.
 GoalRun run_failing(const std::string& tag, FakeBaxterOptions options) {
   const pipeline::LoopConfig config = three_links();
   FakeBaxter baxter(config, {0, 90, 180}, options);
-  NodeUnderTest node(tag, 1.0);
+  NodeUnderTest node(tag, 2.0);  // long enough for the servers that are there, on a loaded machine
   GoalRun run = node.run({90, 0, 270}, 30);
   EXPECT_TRUE(run.answered);
   EXPECT_EQ(run.state, "ABORTED");
@@ -191,7 +209,7 @@ TEST_F(RosNode, FailsClearlyWhenTheCameraIsSilent) {
   FakeBaxterOptions options;
   options.ros.camera = false;
   const GoalRun run = run_failing("silent", options);
-  EXPECT_NE(run.result.message.find("no image on /cameras/head_camera/image within 1 s"), std::string::npos)
+  EXPECT_NE(run.result.message.find("no image on /cameras/head_camera/image within 2 s"), std::string::npos)
       << run.result.message;
 }
 

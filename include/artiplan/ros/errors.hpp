@@ -17,6 +17,7 @@ class RosError : public std::runtime_error {
     server_missing,      ///< an action server did not appear within the timeout
     robot_not_enabled,   ///< /robot/state says the robot is not enabled (or is stopped, or in error)
     execution_failed,    ///< an action server rejected, aborted or did not finish a goal in time
+    cancelled,           ///< the node's client cancelled the goal
   };
   RosError(Kind kind, const std::string& message) : std::runtime_error(message), kind_(kind) {}
   [[nodiscard]] Kind kind() const { return kind_; }

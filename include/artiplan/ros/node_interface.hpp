@@ -69,6 +69,8 @@ class NodeInterface {
   void publish_step(const StepMessage& step);
   void publish_status(const std::string& state, const std::string& message, int code);
   [[nodiscard]] std::string action_name() const;
+  /// Whether the client has cancelled the active goal (run then ends it early; the result is PREEMPTED).
+  [[nodiscard]] bool cancel_requested() const;
 
  private:
   struct Impl;

@@ -86,6 +86,8 @@ struct NodeInterface::Impl {
     result.final_steps = outcome.final_steps;
     if (outcome.goal_reached)
       server.setSucceeded(result, outcome.message);
+    else if (server.isPreemptRequested())
+      server.setPreempted(result, outcome.message);
     else
       server.setAborted(result, outcome.message);
   }
@@ -131,6 +133,10 @@ void NodeInterface::publish_status(const std::string& state, const std::string& 
   status.message = message;
   status.code = code;
   impl_->status_publisher.publish(status);
+}
+
+bool NodeInterface::cancel_requested() const {
+  return impl_->server.isPreemptRequested();
 }
 
 std::string NodeInterface::action_name() const {

@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <mutex>
+#include <thread>
 
 namespace artiplan::ros::testing {
 
@@ -48,7 +49,7 @@ bool NodeClient::wait_for_server(double seconds) {
   return impl_->client.waitForServer(::ros::Duration(seconds));
 }
 
-GoalRun NodeClient::execute(const std::vector<double>& goal_deg, double deadline_s) {
+GoalRun NodeClient::execute(const std::vector<double>& goal_deg, double deadline_s, bool cancel_after_first_step) {
   Impl& d = *impl_;
   {
     std::lock_guard<std::mutex> lock(d.mutex);
@@ -70,6 +71,17 @@ GoalRun NodeClient::execute(const std::vector<double>& goal_deg, double deadline
     std::lock_guard<std::mutex> lock(d.mutex);
     d.run.feedback.push_back(step);
   });
+  if (cancel_after_first_step) {
+    const auto deadline = start + std::chrono::duration<double>(deadline_s);
+    while (std::chrono::steady_clock::now() < deadline) {
+      {
+        std::lock_guard<std::mutex> lock(d.mutex);
+        if (!d.run.feedback.empty()) break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    d.client.cancelGoal();
+  }
   const bool answered = d.client.waitForResult(::ros::Duration(deadline_s));
   // The latched ~plan messages may trail the result by a moment.
   ::ros::Duration(0.2).sleep();

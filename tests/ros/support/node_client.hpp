@@ -31,7 +31,8 @@ class NodeClient {
   NodeClient(const NodeClient&) = delete;
   NodeClient& operator=(const NodeClient&) = delete;
   bool wait_for_server(double seconds);
-  GoalRun execute(const std::vector<double>& goal_deg, double deadline_s);
+  /// Sends the goal and waits for its result; with `cancel_after_first_step`, cancels it on the first feedback.
+  GoalRun execute(const std::vector<double>& goal_deg, double deadline_s, bool cancel_after_first_step = false);
 
  private:
   struct Impl;
