@@ -1,6 +1,9 @@
 #include "search/engine_base.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstdio>
 
 namespace artiplan::search::detail {
 
@@ -8,12 +11,25 @@ LimitGuard::LimitGuard(const Limits& limits, Observer* observer, Statistics& sta
     : start_(Clock::now()),
       time_limit_(limits.time_seconds),
       memory_limit_bytes_(limits.memory_mib * 1024ULL * 1024ULL),
+      memory_baseline_bytes_(limits.memory_baseline_bytes),
       observer_(observer),
       statistics_(statistics),
       last_check_(start_),
       last_progress_(start_) {}
 
-double LimitGuard::elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+std::size_t resident_bytes() {
+  std::FILE* file = std::fopen("/proc/self/statm", "r");
+  if (file == nullptr) return 0;
+  unsigned long size = 0, resident = 0;
+  const int read = std::fscanf(file, "%lu %lu", &size, &resident);
+  std::fclose(file);
+  if (read != 2) return 0;
+  return static_cast<std::size_t>(resident) * static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+}
+
+double LimitGuard::elapsed() const {
+  return std::chrono::duration<double>(Clock::now() - start_).count();
+}
 
 bool LimitGuard::take_turn(Clock::time_point now) {
   if (!pause_ || now < slice_end_ || expired_) return true;
@@ -33,6 +49,7 @@ bool LimitGuard::out_of_time() {
 
 std::optional<Status> LimitGuard::check_now(std::size_t bytes_in_use) {
   const std::size_t bytes = bytes_in_use + retained_bytes;
+  last_engine_bytes_ = bytes_in_use;
   statistics_.peak_memory_bytes = std::max(statistics_.peak_memory_bytes, bytes);
   if (!take_turn(Clock::now())) return Status::time_limit;
   const Clock::time_point now = Clock::now();
@@ -53,9 +70,18 @@ std::optional<Status> LimitGuard::check_now(std::size_t bytes_in_use) {
     expired_ = true;
     return Status::time_limit;
   }
-  // Stop before the limit: pools grow by doubling between two checks, so stop when one more doubling of
-  // everything would reach it.
-  if (memory_limit_bytes_ != 0 && 2 * bytes >= memory_limit_bytes_) return Status::memory_limit;
+  if (memory_limit_bytes_ == 0) return std::nullopt;
+  // The resident set, read every 10 ms at most (a read costs a few microseconds).
+  if (now - last_resident_read_ > std::chrono::milliseconds(10) || resident_bytes_ == 0) {
+    last_resident_read_ = now;
+    resident_bytes_ = resident_bytes();
+    statistics_.peak_resident_bytes = std::max(statistics_.peak_resident_bytes, resident_bytes_);
+  }
+  // Stop before the limit: pools grow by doubling between two checks, so stop when one more doubling of the
+  // engine's data on top of what the process holds would reach it.
+  const std::size_t held = resident_bytes_ > memory_baseline_bytes_ ? resident_bytes_ - memory_baseline_bytes_ : 0;
+  const std::size_t counted = resident_bytes_ != 0 ? held + bytes : 2 * bytes;
+  if (counted >= memory_limit_bytes_) return Status::memory_limit;
   return std::nullopt;
 }
 
@@ -71,6 +97,16 @@ SearchBase::SearchBase(const CompiledTask& task, const SuccessorGenerator& gener
       scratch_(task.layout.words()),
       view_(task),
       unit_cost_(!task.task.has_action_costs()) {}
+
+SearchBase::~SearchBase() {
+  const std::uint64_t states = registry_.size();
+  if (states == 0 || states < stats_.states) return;
+  stats_.states = states;
+  const std::size_t registry = registry_.memory_bytes();
+  const std::size_t total = std::max(guard_.last_engine_bytes(), base_memory_bytes());
+  stats_.bytes_per_state = static_cast<double>(registry) / static_cast<double>(states);
+  stats_.bytes_per_node = static_cast<double>(total > registry ? total - registry : 0) / static_cast<double>(states);
+}
 
 void SearchBase::grow_nodes() {
   const std::size_t n = registry_.size();
@@ -149,7 +185,9 @@ void collect_true_facts(const CompiledTask& task, const Word* state, std::vector
   }
 }
 
-void SearchBase::collect_true_facts(const Word* state) { detail::collect_true_facts(task_, state, true_facts_); }
+void SearchBase::collect_true_facts(const Word* state) {
+  detail::collect_true_facts(task_, state, true_facts_);
+}
 
 std::size_t SearchBase::base_memory_bytes() const {
   return registry_.memory_bytes() + parent_.capacity() * 4 + parent_op_.capacity() * 4 + g_.capacity() * 8 +

@@ -56,6 +56,8 @@ class LimitGuard {
   /// checks then report time_limit). Set before the stage starts and, for `end`, before each turn.
   void set_turns(std::function<bool()> pause) { pause_ = std::move(pause); }
   void set_slice_end(Clock::time_point end) { slice_end_ = end; }
+  /// The engine estimate passed to the last check that read the limits.
+  [[nodiscard]] std::size_t last_engine_bytes() const { return last_engine_bytes_; }
   void message(const std::string& text) const {
     if (observer_ != nullptr) observer_->on_message(text);
   }
@@ -64,6 +66,10 @@ class LimitGuard {
   Clock::time_point start_;
   double time_limit_;
   std::size_t memory_limit_bytes_;
+  std::size_t memory_baseline_bytes_;
+  std::size_t last_engine_bytes_ = 0;
+  std::size_t resident_bytes_ = 0;  // the last reading
+  Clock::time_point last_resident_read_;
   Observer* observer_;
   Statistics& statistics_;
   std::uint64_t calls_ = 0;
@@ -84,8 +90,8 @@ struct Outcome {
   std::vector<std::uint32_t> plan;
   std::int64_t cost = 0;
   std::string message;
-  bool complete = true;  ///< false: the engine is incomplete, so "unsolvable" only means "no plan found"
-  std::string engine;    ///< set by portfolios: the engine that produced this outcome
+  bool complete = true;                 ///< false: the engine is incomplete, so "unsolvable" only means "no plan found"
+  std::string engine;                   ///< set by portfolios: the engine that produced this outcome
   std::vector<StageStatistics> stages;  ///< set by portfolios
 };
 
@@ -108,10 +114,17 @@ class PackedStateView final : public StateView {
 };
 
 /// Shared parts of the engines; the search loops live in the subclasses.
+/// The resident set of this process in bytes (from /proc/self/statm), or 0 where it cannot be read.
+std::size_t resident_bytes();
+
 class SearchBase {
  public:
   SearchBase(const CompiledTask& task, const SuccessorGenerator& generator, const SearchOptions& options,
              LimitGuard& guard);
+  /// Records the bytes per state and per node of this run in the statistics (when it is the largest so far).
+  ~SearchBase();
+  SearchBase(const SearchBase&) = delete;
+  SearchBase& operator=(const SearchBase&) = delete;
 
  protected:
   /// Interns `state` as a root (no parent); no_state when the pruner rejects it.

@@ -9,6 +9,9 @@
 #include <new>
 #include <stdexcept>
 #include <thread>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 namespace artiplan::search::detail {
 
@@ -89,6 +92,11 @@ Outcome run_interleaved(const EngineInput& in, const std::vector<Stage>& stages,
       r.error = std::current_exception();
     }
     r.finished = true;
+#if defined(__GLIBC__)
+    // The stage's data is gone: give the pages back, so that the resident set the next stages are measured by
+    // drops too (glibc keeps freed small blocks otherwise).
+    if (r.outcome.status == Status::memory_limit) malloc_trim(0);
+#endif
     baton.hand_to(scheduler);
   };
   // Gives stage i one turn of `seconds` and waits until it pauses or ends.

@@ -47,8 +47,9 @@ const std::vector<EngineSpec>& engine_table() {
       {{"auto", "the default: a portfolio (goal agenda, BFWS, lazy greedy hFF) tuned on the bundled benchmarks", true,
         true, true, false},
        [](const EngineInput& in) { return detail::run_auto(in); }},
-      {{"lama", "LAMA's search: lazy greedy best-first alternating hFF and landmark-count queues with preferred "
-                "operators and boosting; with --anytime, restarts weighted A* (5, 3, 2, 1) as LAMA does",
+      {{"lama",
+        "LAMA's search: lazy greedy best-first alternating hFF and landmark-count queues with preferred "
+        "operators and boosting; with --anytime, restarts weighted A* (5, 3, 2, 1) as LAMA does",
         true, true, true, false},
        [](const EngineInput& in) { return detail::run_lama(in); }},
       {{"bfs", "breadth-first search: optimal in plan length (ignores action costs)", true, true, false, true},
@@ -126,7 +127,10 @@ std::string check_options(const SearchOptions& options) {
   return {};
 }
 
-SearchResult run_engine(const task::Task& task, const SearchOptions& options, const EngineSpec& spec) {
+SearchResult run_engine(const task::Task& task, const SearchOptions& given, const EngineSpec& spec) {
+  SearchOptions options = given;
+  if (options.limits.memory_mib != 0 && options.limits.memory_baseline_bytes == 0)
+    options.limits.memory_baseline_bytes = detail::resident_bytes();
   SearchResult result;
   result.engine = spec.info.name;
   detail::LimitGuard guard(options.limits, options.observer, result.statistics);

@@ -153,6 +153,10 @@ int run_solve(const SolveOptions& options) {
                          {"grounding_seconds", grounding.total_seconds},
                          {"total_seconds", total},
                          {"peak_memory_bytes", s.peak_memory_bytes},
+                         {"peak_resident_bytes", s.peak_resident_bytes},
+                         {"states", s.states},
+                         {"bytes_per_state", s.bytes_per_state},
+                         {"bytes_per_node", s.bytes_per_node},
                          {"operators", task.num_operators()},
                          {"facts", task.num_facts()}}}};
     if (result.status != search::Status::solved) out["plan"] = nullptr;
@@ -164,7 +168,9 @@ int run_solve(const SolveOptions& options) {
     if (!result.message.empty()) stats << "message: " << result.message << "\n";
     stats << "expanded: " << s.expanded << "\ngenerated: " << s.generated << "\nevaluated: " << s.evaluated
           << "\nsearch time: " << s.search_seconds << " s\ntotal time: " << total
-          << " s\npeak memory: " << (s.peak_memory_bytes + 1023) / 1024 << " KiB\n";
+          << " s\npeak memory: " << (s.peak_memory_bytes + 1023) / 1024 << " KiB\n"
+          << "states: " << s.states << " (" << static_cast<long>(s.bytes_per_state) << " bytes per state, "
+          << static_cast<long>(s.bytes_per_node) << " per node)\n";
     if (result.status == search::Status::solved)
       stats << "plan length: " << result.plan.size() << "\nplan cost: " << result.cost << "\n";
     if (!options.quiet || result.status != search::Status::solved) std::cerr << stats.str();

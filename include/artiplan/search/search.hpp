@@ -36,7 +36,11 @@ struct Statistics {
   std::uint64_t pruned = 0;
   double search_seconds = 0;
   double total_seconds = 0;
-  std::size_t peak_memory_bytes = 0;
+  std::size_t peak_memory_bytes = 0;    ///< the largest engine estimate (registry, nodes, open lists, novelty tables)
+  std::size_t peak_resident_bytes = 0;  ///< the largest resident set of the process seen (read with a memory limit)
+  std::uint64_t states = 0;             ///< states stored by the largest engine run
+  double bytes_per_state = 0;           ///< its state registry (packed states and hash table) per state
+  double bytes_per_node = 0;            ///< the rest of its estimate (nodes, open lists, tables) per state
 };
 
 /// Progress reports; the search loop itself prints nothing.
@@ -49,9 +53,15 @@ class Observer {
   virtual void on_message(const std::string& /*text*/) {}
 };
 
+/// The memory limit counts what the process really holds: its resident set (read from /proc/self/statm every
+/// few milliseconds) minus `memory_baseline_bytes`, plus the running engine's own estimate as the margin for its
+/// next doubling. Where the resident set cannot be read, the engines' estimates alone are counted (twice).
 struct Limits {
   double time_seconds = std::numeric_limits<double>::infinity();
   std::size_t memory_mib = 0;  ///< 0: no limit
+  /// Resident bytes not counted against memory_mib (what the embedding program held before); 0: the resident
+  /// set when solve() starts.
+  std::size_t memory_baseline_bytes = 0;
 };
 
 struct SearchOptions {
@@ -85,8 +95,8 @@ struct SearchResult {
   std::vector<task::OperatorId> plan;  ///< operator ids, in order
   std::int64_t cost = 0;
   Statistics statistics;
-  std::string engine;   ///< the engine that produced the result (for auto: the one that solved)
-  std::string message;  ///< why, for anything but solved
+  std::string engine;                   ///< the engine that produced the result (for auto: the one that solved)
+  std::string message;                  ///< why, for anything but solved
   std::vector<StageStatistics> stages;  ///< for portfolios: one entry per stage started, in stage order
 };
 
