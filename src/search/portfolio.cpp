@@ -1,21 +1,56 @@
 // auto: a portfolio whose stages take turns in growing slices (interleaving.hpp).
 
+#include <algorithm>
+
 #include "search/engines.hpp"
 #include "search/interleaving.hpp"
 
 namespace artiplan::search::detail {
 
+namespace {
+
+/// Runs the agenda on the calling thread for at most `seconds`: on ordered goals it usually solves the task
+/// well inside that, and then no stage thread is started (a thread hand-off costs scheduler latency, which on a
+/// loaded machine is more than solving a 20-joint articulated task).
+Outcome agenda_first_slice(const EngineInput& in, double seconds) {
+  SearchOptions options = in.options;
+  options.limits.time_seconds = std::min(seconds, in.guard.remaining());
+  LimitGuard guard(options.limits, in.options.observer, in.guard.statistics());
+  const std::uint64_t expanded_before = in.guard.statistics().expanded;
+  const EngineInput slice{in.task, in.generator, options, guard, in.context};
+  Outcome outcome = run_agenda(slice);
+  outcome.engine = "agenda";
+  StageStatistics stage;
+  stage.engine = "agenda";
+  stage.status = outcome.status;
+  stage.turns = 1;
+  stage.seconds = guard.elapsed();
+  stage.expanded = in.guard.statistics().expanded - expanded_before;
+  outcome.stages.push_back(stage);
+  return outcome;
+}
+
+}  // namespace
+
 Outcome run_auto(const EngineInput& in) {
   std::vector<Stage> stages;
   // A goal agenda of several stages means goals that must be reached in order (the conditional articulated
-  // model): the agenda engine solves those fastest, so it goes first with a first slice long enough for the
-  // largest such tasks measured (50 joints at 30 degrees: 0.7 s).
-  if (in.context.goal_agenda().size() > 1)
-    stages.push_back({"agenda", [](const EngineInput& s) { return run_agenda(s); }, 1.0});
+  // model): the agenda engine solves those fastest, so it runs first, alone, for a slice long enough for the
+  // largest such tasks measured (50 joints at 30 degrees: 0.2 s of search). If that is not enough it joins the
+  // interleaved stages, starting again (what its first slice found is not kept).
+  Outcome first;
+  if (in.context.goal_agenda().size() > 1) {
+    first = agenda_first_slice(in, 1.0);
+    const bool decided = first.status == Status::solved || first.status == Status::memory_limit ||
+                         (first.status == Status::unsolvable && first.complete);
+    if (decided || !(in.guard.remaining() > 0)) return first;
+    stages.push_back({"agenda", [](const EngineInput& s) { return run_agenda(s); }, 2.0});
+  }
   stages.push_back({"lama", [](const EngineInput& s) { return run_lama(s); }, 0.5});
   stages.push_back({"bfws", [](const EngineInput& s) { return run_bfws(s); }, 0.5});
   stages.push_back({"lazy-gbfs", [](const EngineInput& s) { return run_gbfs(s, true); }, 0.5});
   Outcome outcome = run_interleaved(in, stages);
+  outcome.stages.insert(outcome.stages.begin(), first.stages.begin(), first.stages.end());
   for (const StageStatistics& stage : outcome.stages)
     in.guard.message("auto: stage " + stage.engine + ": " + to_string(stage.status) + " after " +
                      std::to_string(stage.turns) + " turns, " + std::to_string(stage.seconds) + " s, " +
