@@ -14,7 +14,10 @@ namespace {
 // The heuristic, interrupted when the engine's time limit passes during an evaluation (one LM-cut or hFF value
 // over tens of thousands of conditional effects can take longer than the rest of the budget).
 std::unique_ptr<Heuristic> heuristic_for(const EngineInput& in, const std::string& name) {
-  std::unique_ptr<Heuristic> heuristic = make_heuristic(name, in.task.task, !in.task.task.has_action_costs());
+  const bool unit_costs = !in.task.task.has_action_costs();
+  // hFF reads the relaxed task every stage of this solve() shares; the others build their own.
+  std::unique_ptr<Heuristic> heuristic =
+      name == "ff" ? in.context.ff(unit_costs) : make_heuristic(name, in.task.task, unit_costs);
   if (heuristic) heuristic->set_interrupt(in.guard.interrupt());
   return heuristic;
 }

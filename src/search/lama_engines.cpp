@@ -10,7 +10,7 @@ namespace artiplan::search::detail {
 namespace {
 
 std::unique_ptr<Heuristic> ff_for(const EngineInput& in, bool unit_costs) {
-  std::unique_ptr<Heuristic> ff = make_heuristic("ff", in.task.task, unit_costs);
+  std::unique_ptr<Heuristic> ff = in.context.ff(unit_costs);
   ff->set_interrupt(in.guard.interrupt());
   return ff;
 }

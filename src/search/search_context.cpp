@@ -1,6 +1,7 @@
 #include "search/search_context.hpp"
 
 #include "search/goal_agenda.hpp"
+#include "search/heuristics/factories.hpp"
 
 namespace artiplan::search::detail {
 
@@ -16,6 +17,13 @@ const landmarks::LandmarkGraph& SearchContext::landmark_graph(const std::functio
   auto built = std::make_unique<landmarks::LandmarkGraph>(task.task, !task.task.has_action_costs(), stop);
   if (!graph_) graph_ = std::move(built);
   return *graph_;
+}
+
+std::unique_ptr<Heuristic> SearchContext::ff(bool unit_costs) {
+  std::shared_ptr<const heuristics::RelaxedTask>& relaxed = relaxed_[unit_costs ? 1 : 0];
+  if (!relaxed)
+    relaxed = std::make_shared<const heuristics::RelaxedTask>(task.task, unit_costs, /*share_effects=*/true);
+  return heuristics::make_ff(relaxed);
 }
 
 }  // namespace artiplan::search::detail

@@ -8,7 +8,9 @@
 #include <optional>
 #include <vector>
 
+#include "artiplan/search/heuristic.hpp"
 #include "search/compiled_task.hpp"
+#include "search/heuristics/relaxed_task.hpp"
 #include "search/landmarks/landmark_graph.hpp"
 #include "search/successor_generator.hpp"
 
@@ -26,11 +28,15 @@ class SearchContext {
   /// The landmark graph (unit costs for its cheapest-achiever figures are not used: both are stored), built
   /// on the first call; `stop` may cut the generation short (the graph then holds what was found).
   const landmarks::LandmarkGraph& landmark_graph(const std::function<bool()>& stop);
+  /// A new hFF over the relaxed task (effects shared, see relaxed_task.hpp) that every hFF of this solve() call
+  /// reads; one per cost model, built on first use. Each caller gets its own heuristic object (its scratch).
+  std::unique_ptr<Heuristic> ff(bool unit_costs);
   [[nodiscard]] std::size_t memory_bytes() const { return graph_ ? graph_->memory_bytes() : 0; }
 
  private:
   std::optional<std::vector<std::vector<Condition>>> agenda_;
   std::unique_ptr<landmarks::LandmarkGraph> graph_;
+  std::shared_ptr<const heuristics::RelaxedTask> relaxed_[2];  // by unit_costs
 };
 
 }  // namespace artiplan::search::detail

@@ -17,8 +17,8 @@ namespace {
 
 class FFHeuristic final : public RelaxationHeuristic {
  public:
-  FFHeuristic(const task::Task& task, bool unit_costs)
-      : RelaxationHeuristic(task, unit_costs, /*share_effects=*/true),
+  explicit FFHeuristic(std::shared_ptr<const RelaxedTask> relaxed)
+      : RelaxationHeuristic(std::move(relaxed)),
         prop_marked_(relaxed_.num_props()),
         rule_marked_(relaxed_.num_rules()),
         operator_marked_(relaxed_.num_operators()),
@@ -244,7 +244,11 @@ class FFHeuristic final : public RelaxationHeuristic {
 }  // namespace
 
 std::unique_ptr<Heuristic> make_ff(const task::Task& task, bool unit_costs) {
-  return std::make_unique<FFHeuristic>(task, unit_costs);
+  return make_ff(std::make_shared<const RelaxedTask>(task, unit_costs, /*share_effects=*/true));
+}
+
+std::unique_ptr<Heuristic> make_ff(std::shared_ptr<const RelaxedTask> relaxed) {
+  return std::make_unique<FFHeuristic>(std::move(relaxed));
 }
 
 }  // namespace artiplan::search::heuristics

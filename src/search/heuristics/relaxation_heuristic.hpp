@@ -2,6 +2,7 @@
 // Common state of the heuristics computed on the delete relaxation: the relaxed task, one exploration and the
 // scratch needed to turn a state into the propositions that hold in it, all sized at construction.
 
+#include <memory>
 #include <vector>
 
 #include "artiplan/search/heuristic.hpp"
@@ -13,7 +14,11 @@ namespace artiplan::search::heuristics {
 class RelaxationHeuristic : public Heuristic {
  protected:
   RelaxationHeuristic(const task::Task& task, bool unit_costs, bool share_effects)
-      : relaxed_(task, unit_costs, share_effects),
+      : RelaxationHeuristic(std::make_shared<const RelaxedTask>(task, unit_costs, share_effects)) {}
+  /// On a relaxed task shared with other heuristics (it is only read).
+  explicit RelaxationHeuristic(std::shared_ptr<const RelaxedTask> relaxed)
+      : shared_(std::move(relaxed)),
+        relaxed_(*shared_),
         exploration_(relaxed_, &interrupt_),
         fact_marks_(relaxed_.num_facts()) {
     holding_.reserve(relaxed_.num_props());
@@ -25,7 +30,8 @@ class RelaxationHeuristic : public Heuristic {
     relaxed_.holding_props(true_facts, fact_marks_, holding_);
   }
 
-  RelaxedTask relaxed_;
+  std::shared_ptr<const RelaxedTask> shared_;
+  const RelaxedTask& relaxed_;
   RelaxedExploration exploration_;
   std::vector<std::uint8_t> fact_marks_;
   std::vector<PropId> holding_;
