@@ -54,6 +54,9 @@ include(cmake/ArtiplanModule.cmake)
 
 # ---- the planner core: standard library only ---------------------------------------------------
 artiplan_module(core DIRS pddl task search plan planner)
+# The interleaved portfolio runs its stages on threads (one at a time).
+find_package(Threads REQUIRED)
+target_link_libraries(artiplan_core PUBLIC Threads::Threads)
 
 # ---- articulated objects: core only ------------------------------------------------------------
 artiplan_module(articulated DIRS articulated DEPENDS artiplan::core)

@@ -104,6 +104,10 @@ int run_solve(const SolveOptions& options) {
                          {"search_seconds", outcome.timings.search_seconds},
                          {"total_seconds", outcome.timings.total_seconds},
                          {"peak_memory_bytes", s.peak_memory_bytes},
+                         {"peak_resident_bytes", s.peak_resident_bytes},
+                         {"states", s.states},
+                         {"bytes_per_state", s.bytes_per_state},
+                         {"bytes_per_node", s.bytes_per_node},
                          {"operators", have_task ? planner.task().num_operators() : 0},
                          {"facts", have_task ? planner.task().num_facts() : 0}}}};
     if (!outcome.solved()) out["plan"] = nullptr;
@@ -119,7 +123,9 @@ int run_solve(const SolveOptions& options) {
     if (!outcome.message.empty()) stats << "message: " << outcome.message << "\n";
     stats << "expanded: " << s.expanded << "\ngenerated: " << s.generated << "\nevaluated: " << s.evaluated
           << "\nsearch time: " << outcome.timings.search_seconds << " s\ntotal time: " << outcome.timings.total_seconds
-          << " s\npeak memory: " << (s.peak_memory_bytes + 1023) / 1024 << " KiB\n";
+          << " s\npeak memory: " << (s.peak_memory_bytes + 1023) / 1024 << " KiB\n"
+          << "states: " << s.states << " (" << static_cast<long>(s.bytes_per_state) << " bytes per state, "
+          << static_cast<long>(s.bytes_per_node) << " per node)\n";
     if (outcome.solved()) stats << "plan length: " << outcome.plan.size() << "\nplan cost: " << outcome.cost << "\n";
     if (!options.quiet || !outcome.solved()) std::cerr << stats.str();
   }
