@@ -10,6 +10,7 @@
 #include "artiplan/search/heuristic.hpp"
 #include "search/decomposition.hpp"
 #include "search/engines.hpp"
+#include "search/optimal/astar_scp.hpp"
 
 namespace artiplan::search {
 
@@ -69,6 +70,9 @@ const std::vector<EngineSpec>& engine_table() {
          const std::string h = in.options.heuristic.empty() ? "lmcut" : in.options.heuristic;
          return detail::run_astar(in, in.options.weight, h);
        }},
+      {{"astar-scp", "A* with pattern databases over variable pairs, saturated cost partitioning; optimal", true,
+        true, true, true},
+       [](const EngineInput& in) { return detail::run_astar_scp(in); }},
       {{"wastar", "weighted A* (weight --weight, 3 if not given; hFF by default)", true, true, true, false},
        [](const EngineInput& in) {
          const std::string h = in.options.heuristic.empty() ? "ff" : in.options.heuristic;

@@ -208,7 +208,7 @@ void check_task(std::uint32_t seed, bool unit_costs, int& solvable_states) {
     for (auto& [name, heuristic] : h) value[name] = heuristic->evaluate(facts);
     SCOPED_TRACE("seed " + std::to_string(seed) + (unit_costs ? " unit" : "") + " state " + std::to_string(state));
     if (cost != infinite) ++solvable_states;
-    for (const char* admissible : {"max", "lmcut", "blind"}) {
+    for (const char* admissible : {"max", "lmcut", "blind", "scp"}) {
       if (cost != infinite) {
         EXPECT_LE(value[admissible], cost) << admissible;
       }

@@ -297,11 +297,11 @@ TEST(HeuristicValues, BlindWithoutOperatorsIsADeadEndOutsideTheGoal) {
 TEST(HeuristicRegistry, NamesAndAdmissibility) {
   StripsTask t;
   const std::vector<std::string> names = artiplan::search::heuristic_names();
-  EXPECT_EQ(names, (std::vector<std::string>{"ff", "add", "max", "lmcut", "goalcount", "blind"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"ff", "add", "max", "lmcut", "goalcount", "blind", "scp"}));
   for (const std::string& name : names) {
     auto h = make_heuristic(name, t.task);
     ASSERT_NE(h, nullptr) << name;
-    const bool expected = name == "max" || name == "lmcut" || name == "blind";
+    const bool expected = name == "max" || name == "lmcut" || name == "blind" || name == "scp";
     EXPECT_EQ(h->admissible(), expected) << name;
   }
   EXPECT_EQ(make_heuristic("hff", t.task), nullptr);

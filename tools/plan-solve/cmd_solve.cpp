@@ -142,7 +142,7 @@ Command solve_command() {
             app.add_flag("--json", options->json, "print status, plan and statistics as one JSON document");
             app.add_flag("--anytime", options->anytime, "keep improving the plan's cost until the time limit");
             app.add_option("--width", options->width, "k of IW(k) / SIW(k): 1 or 2");
-            app.add_option("--heuristic", options->heuristic, "ff, add, max, lmcut, goalcount, blind");
+            app.add_option("--heuristic", options->heuristic, "ff, add, max, lmcut, goalcount, blind, scp");
             app.add_option("--weight", options->weight, "weight of weighted A* (at least 1)");
             app.add_flag("--list-engines", options->list_engines, "list the engines and exit");
             app.add_flag("--quiet", options->quiet, "print statistics only when no plan was found");

@@ -60,8 +60,9 @@ class Heuristic {
   Interrupt interrupt_;
 };
 
-/// "ff", "add", "max", "lmcut", "goalcount", "blind". Costs: `unit_costs` treats every operator as cost 1
-/// (for plan-length search), otherwise operator costs are used. Returns nullptr for an unknown name.
+/// "ff", "add", "max", "lmcut", "goalcount", "blind", "scp" (pattern databases with saturated cost partitioning).
+/// Costs: `unit_costs` treats every operator as cost 1 (for plan-length search), otherwise operator costs are
+/// used. Returns nullptr for an unknown name.
 std::unique_ptr<Heuristic> make_heuristic(const std::string& name, const task::Task& task, bool unit_costs = false);
 std::vector<std::string> heuristic_names();
 

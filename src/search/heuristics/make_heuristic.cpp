@@ -1,6 +1,7 @@
 // The heuristic registry behind make_heuristic(): names and constructors.
 
 #include "search/heuristics/factories.hpp"
+#include "search/optimal/scp_heuristic.hpp"
 
 namespace artiplan::search {
 
@@ -10,12 +11,13 @@ std::unique_ptr<Heuristic> make_heuristic(const std::string& name, const task::T
   if (name == "max") return heuristics::make_hmax(task, unit_costs);
   if (name == "lmcut") return heuristics::make_lmcut(task, unit_costs);
   if (name == "goalcount") return heuristics::make_goalcount(task);
+  if (name == "scp") return std::make_unique<optimal::ScpHeuristic>(task, unit_costs);
   if (name == "blind") return heuristics::make_blind(task, unit_costs);
   return nullptr;
 }
 
 std::vector<std::string> heuristic_names() {
-  return {"ff", "add", "max", "lmcut", "goalcount", "blind"};
+  return {"ff", "add", "max", "lmcut", "goalcount", "blind", "scp"};
 }
 
 }  // namespace artiplan::search
