@@ -1,9 +1,9 @@
 #include "search/optimal/projection.hpp"
 
 #include <algorithm>
-#include <map>
 #include <queue>
 #include <tuple>
+#include <unordered_map>
 
 namespace artiplan::search::optimal {
 
@@ -11,10 +11,13 @@ using detail::CompiledTask;
 using detail::Condition;
 using detail::Range;
 
-EffectIndex::EffectIndex(const CompiledTask& task) : writers(task.domain_size.size()) {
+EffectIndex::EffectIndex(const CompiledTask& task)
+    : writers(task.domain_size.size()), shifts_sorted(task.operators.size(), false) {
   std::vector<std::uint32_t> touched;
   for (std::uint32_t o = 0; o < task.operators.size(); ++o) {
     const detail::CompiledOperator& op = task.operators[o];
+    shifts_sorted[o] = std::is_sorted(task.shifts.begin() + op.shifts.begin, task.shifts.begin() + op.shifts.end,
+                                      [](const detail::Shift& a, const detail::Shift& b) { return a.var < b.var; });
     if (!op.satisfiable) continue;
     touched.clear();
     for (const detail::Assignment& a : task.atom_span(op.del)) touched.push_back(a.var);
@@ -59,7 +62,8 @@ struct ProjectedOperator {
 
 class Projector {
  public:
-  Projector(const CompiledTask& task, const std::vector<std::uint32_t>& pattern) : task_(task), pattern_(pattern) {}
+  Projector(const CompiledTask& task, const EffectIndex& index, const std::vector<std::uint32_t>& pattern)
+      : task_(task), index_(index), pattern_(pattern) {}
 
   [[nodiscard]] int local(std::uint32_t var) const {
     for (std::size_t i = 0; i < pattern_.size(); ++i)
@@ -108,9 +112,19 @@ class Projector {
       const EffectCondition& ec = effect_conditions[e - op.effects.begin];
       push_writes(task_.effects[e].add, true, ec.uncertain, ec.begin, ec.end);
     }
-    for (std::uint32_t s = op.shifts.begin; s < op.shifts.end; ++s)
-      if (const int l = local(task_.shifts[s].var); l >= 0)
-        p.shifts.emplace_back(static_cast<std::uint32_t>(l), task_.shifts[s].table);
+    // Shifts sorted by variable: look up each pattern variable; otherwise look at every shift.
+    const auto first = task_.shifts.begin() + op.shifts.begin, last = task_.shifts.begin() + op.shifts.end;
+    if (!index_.shifts_sorted[o]) {
+      for (auto it = first; it != last; ++it)
+        if (const int l = local(it->var); l >= 0) p.shifts.emplace_back(static_cast<std::uint32_t>(l), it->table);
+      std::sort(p.shifts.begin(), p.shifts.end());
+    } else {
+      for (std::uint32_t l = 0; l < pattern_.size(); ++l) {
+        const auto it = std::lower_bound(first, last, pattern_[l],
+                                         [](const detail::Shift& shift, std::uint32_t var) { return shift.var < var; });
+        if (it != last && it->var == pattern_[l]) p.shifts.emplace_back(l, it->table);
+      }
+    }
     return p;
   }
 
@@ -154,8 +168,10 @@ class Projector {
       }
       return true;
     };
-    std::vector<const Write*> fired;  // in order; uncertain ones flagged through maybe
-    std::vector<bool> maybe;
+    std::vector<const Write*>& fired = fired_;  // in order; the uncertain ones flagged in maybe
+    std::vector<bool>& maybe = maybe_;
+    fired.clear();
+    maybe.clear();
     for (const Write& w : p.writes)
       if (w.local == l && holds(w)) {
         fired.push_back(&w);
@@ -184,7 +200,18 @@ class Projector {
 
  private:
   const CompiledTask& task_;
+  const EffectIndex& index_;
   const std::vector<std::uint32_t>& pattern_;
+  mutable std::vector<const Write*> fired_;  // scratch of outcomes()
+  mutable std::vector<bool> maybe_;
+};
+
+struct SignatureHash {
+  std::size_t operator()(const std::vector<std::uint32_t>& key) const {
+    std::uint64_t h = 1469598103934665603ULL;  // FNV-1a over the words
+    for (std::uint32_t w : key) h = (h ^ w) * 1099511628211ULL;
+    return static_cast<std::size_t>(h);
+  }
 };
 
 }  // namespace
@@ -198,11 +225,15 @@ Projection::Projection(const CompiledTask& task, const EffectIndex& index, std::
     multiplier_[i] = num_states_;
     num_states_ *= task.domain_size[pattern_[i]];
   }
+  // Every abstract state's values, decoded once (labels x states lookups follow).
+  std::vector<std::uint32_t> decoded(static_cast<std::size_t>(num_states_) * k);
+  for (std::uint32_t s = 0; s < num_states_; ++s)
+    for (std::size_t i = 0; i < k; ++i) decoded[s * k + i] = (s / multiplier_[i]) % task.domain_size[pattern_[i]];
   std::vector<std::uint32_t> values(k);
   auto decode = [&](std::uint32_t s) {
-    for (std::size_t i = 0; i < k; ++i) values[i] = (s / multiplier_[i]) % task.domain_size[pattern_[i]];
+    std::copy_n(decoded.begin() + static_cast<std::ptrdiff_t>(s * k), k, values.begin());
   };
-  Projector projector(task, pattern_);
+  Projector projector(task, index, pattern_);
 
   for (std::uint32_t s = 0; s < num_states_; ++s) {
     decode(s);
@@ -217,7 +248,7 @@ Projection::Projection(const CompiledTask& task, const EffectIndex& index, std::
   std::sort(relevant.begin(), relevant.end());
   relevant.erase(std::unique(relevant.begin(), relevant.end()), relevant.end());
 
-  std::map<std::vector<std::uint32_t>, std::uint32_t> label_of;
+  std::unordered_map<std::vector<std::uint32_t>, std::uint32_t, SignatureHash> label_of;
   std::vector<ProjectedOperator> representative;
   std::vector<std::vector<std::uint32_t>> ops_of_label;
   for (std::uint32_t o : relevant) {
@@ -239,16 +270,18 @@ Projection::Projection(const CompiledTask& task, const EffectIndex& index, std::
   };
   std::vector<Transition> transitions;
   std::vector<std::vector<std::uint32_t>> choice(k);
+  std::vector<std::size_t> pick(k, 0);
   for (std::uint32_t label = 0; label < representative.size(); ++label) {
     const ProjectedOperator& p = representative[label];
     for (std::uint32_t s = 0; s < num_states_; ++s) {
-      decode(s);
+      const std::uint32_t* row = decoded.data() + static_cast<std::size_t>(s) * k;
       bool applicable = true;
-      for (const LocalCondition& c : p.precondition) applicable = applicable && (values[c.local] == c.value) == c.equal;
+      for (const LocalCondition& c : p.precondition) applicable = applicable && (row[c.local] == c.value) == c.equal;
       if (!applicable) continue;
+      decode(s);
       for (std::uint32_t l = 0; l < k; ++l) projector.outcomes(p, l, values, choice[l]);
       // Every combination of the variables' outcomes (one combination when every effect is determined).
-      std::vector<std::size_t> pick(k, 0);
+      std::fill(pick.begin(), pick.end(), 0);
       while (true) {
         std::uint32_t t = 0;
         for (std::size_t i = 0; i < k; ++i) t += choice[i][pick[i]] * multiplier_[i];

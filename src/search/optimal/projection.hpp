@@ -19,6 +19,7 @@ namespace artiplan::search::optimal {
 struct EffectIndex {
   explicit EffectIndex(const detail::CompiledTask& task);
   std::vector<std::vector<std::uint32_t>> writers;  ///< per variable, operator ids, ascending
+  std::vector<bool> shifts_sorted;                  ///< per operator: its shifts are in variable order
 };
 
 class Projection {
