@@ -213,6 +213,58 @@ bool replay_reaches_goal(const detail::CompiledTask& compiled, const std::vector
   return compiled.is_goal(state.data());
 }
 
+TEST(OptimalScp, AdmissibleOnAHandMadeConditionalTask) {
+  // A dial d0 -> d1 -> d2 -> d0 turned by one operator (one conditional effect per position, as in the articulated
+  // model), which also lights the lamp when the switch is on (a condition outside any pattern with the lamp and the
+  // dial); the switch can be pressed only at d2, and the goal is the lamp lit with the dial back at d0.
+  TaskBuilder b;
+  const FactId d0 = b.add_fact("d0"), d1 = b.add_fact("d1"), d2 = b.add_fact("d2");
+  const FactId on = b.add_fact("on"), dark = b.add_fact("dark"), lit = b.add_fact("lit");
+  b.add_variable("dial", {d0, d1, d2}, false);
+  b.add_variable("lamp", {dark, lit}, false);
+  b.begin_operator("turn", {}, 1);
+  const FactId dial[] = {d0, d1, d2};
+  for (int i = 0; i < 3; ++i) {
+    const std::vector<Literal> condition{{dial[i], true}};
+    const std::vector<FactId> add{dial[(i + 1) % 3]}, del{dial[i]};
+    b.add_conditional_effect(condition, add, del);
+  }
+  const std::vector<Literal> switched{{on, true}};
+  const std::vector<FactId> light{lit}, unlight{dark};
+  b.add_conditional_effect(switched, light, unlight);
+  b.begin_operator("press", {}, 1);
+  b.add_precondition({d2, true});
+  b.add_effect(on, true);
+  b.begin_operator("release", {}, 1);
+  b.add_precondition({on, true});
+  b.add_effect(on, false);
+  b.set_initial({d0, dark});
+  b.set_goal({{lit, true}, {d0, true}});
+  const Task task = b.finish();
+  const detail::CompiledTask compiled(task);
+  optimal::ScpHeuristic heuristic(compiled, true);
+  ASSERT_TRUE(heuristic.build());
+  const auto distances = goal_distances(compiled, true);
+  // Every dial x switch x lamp combination but the dark lamp with the switch on at d0 or d1 (the switch goes on at
+  // d2 only, and the next turn lights the lamp).
+  EXPECT_EQ(distances.size(), 10U);
+  int exact = 0;
+  for (const auto& [values, distance] : distances) {
+    ASSERT_NE(distance, unreachable);
+    const std::int64_t h = heuristic.evaluate_values(values);
+    EXPECT_LE(h, distance);
+    exact += h == distance ? 1 : 0;
+  }
+  EXPECT_GT(exact, 1);
+  // From the start: turn twice to d2, press, turn to d0 (lighting the lamp): 4 steps, as breadth-first search.
+  const SearchResult scp = solve_with(task, "astar-scp"), bfs = solve_with(task, "bfs");
+  ASSERT_EQ(scp.status, Status::solved);
+  ASSERT_EQ(bfs.status, Status::solved);
+  EXPECT_EQ(scp.plan.size(), 4U);
+  EXPECT_EQ(bfs.plan.size(), 4U);
+  EXPECT_TRUE(replay_reaches_goal(compiled, scp.plan));
+}
+
 TEST(OptimalScp, OptimalCostOnRandomTasksAgainstUniformCostSearch) {
   int solved = 0;
   for (std::uint32_t seed = 1; seed <= 150; ++seed) {
