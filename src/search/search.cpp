@@ -70,8 +70,8 @@ const std::vector<EngineSpec>& engine_table() {
          const std::string h = in.options.heuristic.empty() ? "lmcut" : in.options.heuristic;
          return detail::run_astar(in, in.options.weight, h);
        }},
-      {{"astar-scp", "A* with pattern databases over variable pairs, saturated cost partitioning; optimal", true,
-        true, true, true},
+      {{"astar-scp", "A* with pattern databases over variable pairs, saturated cost partitioning; optimal", true, true,
+        true, true},
        [](const EngineInput& in) { return detail::run_astar_scp(in); }},
       {{"wastar", "weighted A* (weight --weight, 3 if not given; hFF by default)", true, true, true, false},
        [](const EngineInput& in) {
