@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <algorithm>
 #include <optional>
 
 #include "artiplan/articulated/codec.hpp"
@@ -135,8 +136,30 @@ LoopResult run_loop(const LoopConfig& config, Executor& executor, LoopObserver* 
   LoopPlanner planner(config);
   LoopResult result;
 
+  // One reading: `frames_per_look` images fused; tags hidden by a gripper or a link seen unsteadily are expected
+  // while the robot works, so the loop looks again (a bounded number of times) before it gives up.
   auto look = [&](std::size_t after_step) {
-    perception::Perception seen =
+    perception::PerceptionOptions options = config.perception;
+    for (std::size_t attempt = 0;; ++attempt) {
+      options.held_links = executor.held_links();
+      std::vector<cv::Mat> images;
+      for (std::size_t i = 0; i < std::max<std::size_t>(1, config.frames_per_look); ++i)
+        images.push_back(executor.capture());
+      try {
+        perception::Perception seen = images.size() == 1
+                                          ? perception::perceive(images.front(), config.object, config.camera, options)
+                                          : perception::perceive_frames(images, config.object, config.camera, options);
+        if (observer != nullptr) observer->on_perceived(seen, after_step);
+        return seen;
+      } catch (const perception::PerceptionError& e) {
+        const bool passing = e.only_occlusion() || e.kind() == perception::IssueKind::unstable_link;
+        if (!passing || attempt >= config.look_again) throw;
+        ++result.looked_again;
+      }
+    }
+  };
+
+  perception::Perception seen =
         perception::perceive(executor.capture(), config.object, config.camera, config.perception);
     if (observer != nullptr) observer->on_perceived(seen, after_step);
     return seen;

@@ -82,6 +82,7 @@ std::vector<ReportFile> run_report(const LoopConfig& config, const LoopResult& r
                      {"reason", result.reason},
                      {"replans", result.replans},
                      {"executed_steps", result.log.size()},
+                     {"looked_again", result.looked_again},
                      {"initial", degrees_text(result.initial_steps, delta)},
                      {"goal", degrees_text(config.goal_steps, delta)},
                      {"final", degrees_text(result.final_steps, delta)},

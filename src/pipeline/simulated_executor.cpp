@@ -44,7 +44,7 @@ cv::Mat SimulatedExecutor::capture() {
   }
   perception::RenderOptions render = options_.render;
   render.seed = options_.render.seed + captures_++;  // fresh sensor noise for every image
-  return perception::render_scene(perception::make_scene(object_, world_), camera_, render);
+  return perception::render_scene(perception::make_scene(object_, world_, camera_), camera_, render);
 }
 
 }  // namespace artiplan::pipeline

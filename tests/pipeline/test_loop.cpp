@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
+
+#include "artiplan/perception/errors.hpp"
 
 #include "artiplan/articulated/object_file.hpp"
 #include "artiplan/perception/camera.hpp"
@@ -67,6 +70,63 @@ TEST(Loop, NoticesADisturbanceReplansAndReachesTheGoal) {
   EXPECT_TRUE(result.log[0].replanned);
   EXPECT_EQ(result.plans[1].from_steps, result.log[0].perceived_steps);
   EXPECT_EQ(to_steps(executor.world(), 90), config.goal_steps);
+}
+
+// Hides a held link's tag in the first image after a step, as a gripper does, then shows the scene again.
+class OccludingExecutor : public Executor {
+ public:
+  OccludingExecutor(SimulatedExecutor& inner, const articulated::ObjectDescription& object,
+                    const perception::CameraDescription& camera, std::size_t hidden_link)
+      : inner_(inner), object_(object), camera_(camera), hidden_link_(hidden_link) {}
+  void execute(const articulated::DecodedStep& step, std::size_t number) override {
+    inner_.execute(step, number);
+    hide_next_ = number == 1;  // the gripper still holds the link when the camera looks after step 1
+    held_.clear();
+    if (hide_next_) held_.push_back(hidden_link_);
+  }
+  cv::Mat capture() override {
+    if (!hide_next_) {
+      held_.clear();
+      return inner_.capture();
+    }
+    hide_next_ = false;
+    perception::Scene scene = perception::make_scene(object_, inner_.world(), camera_);
+    const int hidden_id = object_.tags[hidden_link_ - 1].tag_id;
+    std::erase_if(scene.tags, [hidden_id](const perception::SceneTag& t) { return t.id == hidden_id; });
+    return perception::render_scene(scene, camera_, {});
+  }
+  [[nodiscard]] std::vector<std::size_t> held_links() const override { return held_; }
+
+ private:
+  SimulatedExecutor& inner_;
+  articulated::ObjectDescription object_;
+  perception::CameraDescription camera_;
+  std::size_t hidden_link_;
+  bool hide_next_ = false;
+  std::vector<std::size_t> held_;
+};
+
+TEST(Loop, LooksAgainWhenAHeldLinksTagIsHidden) {
+  LoopConfig config = three_link_config(articulated::Model::conditional);
+  config.goal_steps = {1, 0, 3};
+  SimulatedExecutor simulated(config.object, config.camera, {0, 90, 180});
+  OccludingExecutor executor(simulated, config.object, config.camera, 2);
+  const LoopResult result = run_loop(config, executor);
+  EXPECT_TRUE(result.goal_reached) << result.reason;
+  EXPECT_EQ(result.looked_again, 1U);
+  EXPECT_EQ(result.replans, 0U);
+
+  // Without another look allowed, the occlusion ends the run as the perception error it is, naming the link.
+  config.look_again = 0;
+  SimulatedExecutor again(config.object, config.camera, {0, 90, 180});
+  OccludingExecutor strict(again, config.object, config.camera, 2);
+  try {
+    run_loop(config, strict);
+    ADD_FAILURE() << "expected an occlusion";
+  } catch (const perception::PerceptionError& e) {
+    EXPECT_TRUE(e.only_occlusion()) << e.what();
+    EXPECT_EQ(e.occluded_links(), (std::vector<std::size_t>{2}));
+  }
 }
 
 TEST(Loop, GivesUpAfterTheReplanBudget) {

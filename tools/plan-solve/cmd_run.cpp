@@ -25,7 +25,9 @@ namespace {
 namespace fs = std::filesystem;
 
 struct RunArguments {
-  std::string image, object, camera, scene, goal_angles, goal_image, model = "conditional", engine = "auto",
+  std::vector<std::string> images;
+  std::size_t frames = 1;
+  std::string object, camera, scene, goal_angles, goal_image, model = "conditional", engine = "auto",
                                                                      out = "run";
   std::string robot, workspace;
   bool allow_collisions = false;
@@ -130,7 +132,6 @@ int run(const RunArguments& args) {
 
   // ---- inputs (exit 2 on anything unreadable or inconsistent)
   pipeline::LoopConfig config;
-  cv::Mat first_image;
   std::vector<int> goal_steps;
   try {
     config.object = articulated::load_object_description(args.object);
@@ -146,6 +147,7 @@ int run(const RunArguments& args) {
     config.search.limits.time_seconds = args.time_limit;
     config.domains_directory = domains_directory();
     config.max_replans = args.max_replans;
+    config.frames_per_look = args.frames;
     config.collision_free = !args.allow_collisions;
     if (!args.workspace.empty()) {
       const std::vector<double> w = parse_numbers(args.workspace);
@@ -162,10 +164,11 @@ int run(const RunArguments& args) {
   std::vector<double> world;
   try {
     for (const std::string& d : args.disturbances) simulator.disturbances.push_back(parse_disturbance(d));
-    first_image = perception::load_image(args.image);
-    // The simulated world starts where the first image shows the object.
+    // The simulated world starts where the first image (or images, fused) shows the object.
+    std::vector<cv::Mat> first_images;
+    for (const std::string& path : args.images) first_images.push_back(perception::load_image(path));
     const perception::Perception start =
-        perception::perceive(first_image, config.object, config.camera, config.perception);
+        perception::perceive_frames(first_images, config.object, config.camera, config.perception);
     world = start.absolute_deg();
     config.first_perception = start;
     if (!args.goal_image.empty()) {
@@ -243,7 +246,12 @@ Command run_command() {
       "run", "perceive -> plan -> targets -> execute (simulated) -> perceive -> replan, until the goal is seen",
       [](CLI::App& app) -> Runner {
         auto args = std::make_shared<RunArguments>();
-        app.add_option("--image", args->image, "camera image of the start scene (PNG/JPEG)")->required();
+        app.add_option("--image", args->images,
+                       "camera image of the start scene (PNG/JPEG); repeat it for several images, fused per link")
+            ->required();
+        app.add_option("--frames", args->frames, "images fused each time the loop looks after a step")
+            ->capture_default_str()
+            ->check(CLI::Range(1, 20));
         app.add_option("--object", args->object, "object description (JSON)")->required();
         app.add_option("--camera", args->camera, "camera description (JSON)")->required();
         app.add_option("--scene", args->scene, "robot scene (JSON; default: Baxter at the simulated table)");

@@ -23,6 +23,9 @@ class Executor {
   virtual void execute(const articulated::DecodedStep& step, std::size_t step_number) = 0;
   /// The camera image of the scene as it is now.
   virtual cv::Mat capture() = 0;
+  /// The links (1-based) a gripper holds while capture() is taken: their tags may be hidden, which perception then
+  /// reports as an expected occlusion rather than a missing tag. None by default.
+  [[nodiscard]] virtual std::vector<std::size_t> held_links() const { return {}; }
 };
 
 /// A link knocked out of place after a given executed step: joint `link` turns by `degrees` (the part of the chain

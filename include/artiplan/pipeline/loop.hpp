@@ -66,6 +66,12 @@ struct LoopConfig {
   /// The reading of the first image when the caller has already made it; run_loop then starts from it instead of
   /// capturing and perceiving a first image itself.
   std::optional<perception::Perception> first_perception;
+  /// Images fused into one reading each time the loop looks (perception::perceive_frames: the median per link, a
+  /// link whose readings disagree refused as unstable).
+  std::size_t frames_per_look = 1;
+  /// How often the loop looks again when a reading fails for an expected, passing reason: tags hidden behind a
+  /// gripper (perception::IssueKind::tag_occluded) or a link whose readings disagree (unstable_link).
+  std::size_t look_again = 2;
   std::size_t max_replans = 3;
   std::size_t max_steps = 1000;               ///< executed steps, all plans together (a safety net)
   /// Plan only through configurations where the object does not lie on itself (a search pruner).
@@ -114,6 +120,7 @@ struct LoopResult {
   std::vector<int> final_steps;               ///< perceived at the end
   std::vector<PlanRecord> plans;
   std::vector<LogEntry> log;
+  std::size_t looked_again = 0;               ///< readings repeated after an occlusion or an unstable link
 };
 
 /// Progress of a run (all calls on the caller's thread; the default does nothing).
