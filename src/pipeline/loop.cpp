@@ -1,8 +1,8 @@
 #include "artiplan/pipeline/loop.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <algorithm>
 #include <optional>
 
 #include "artiplan/articulated/codec.hpp"
@@ -88,6 +88,19 @@ class LoopPlanner {
     record.steps = articulated::decode_plan(decoded, calls);
     record.optimal_length =
         articulated::optimal_plan_length(decoded.initial_absolute, decoded.goal_absolute, decoded.granularity_deg);
+    if (config_.plan_motions && config_.collision_geometry) {
+      robot::MotionOptions motion;
+      motion.targets = config_.targets;
+      robot::MotionResult motions =
+          robot::plan_motions(config_.arms, config_.scene, *config_.collision_geometry, config_.object.object,
+                              decoded.initial_absolute, record.steps, motion);
+      if (!motions.ok())
+        throw LoopError(LoopError::Kind::unreachable,
+                        "the plan's motions cannot be made:\n  " + motions.describe_failures());
+      record.targets = std::move(motions.targets);
+      record.trajectory = std::move(motions.trajectory);
+      return record;
+    }
     record.targets = robot::plan_targets(config_.arms, config_.scene, config_.object.object, decoded.initial_absolute,
                                          record.steps, config_.targets);
     if (!record.targets.feasible()) {
@@ -157,12 +170,6 @@ LoopResult run_loop(const LoopConfig& config, Executor& executor, LoopObserver* 
         ++result.looked_again;
       }
     }
-  };
-
-  perception::Perception seen =
-        perception::perceive(executor.capture(), config.object, config.camera, config.perception);
-    if (observer != nullptr) observer->on_perceived(seen, after_step);
-    return seen;
   };
 
   perception::Perception seen = config.first_perception ? *config.first_perception : look(0);

@@ -3,7 +3,9 @@
 #include <nlohmann/json.hpp>
 
 #include "artiplan/pipeline/storyboard.hpp"
+#include "artiplan/robot/collision.hpp"
 #include "artiplan/robot/targets.hpp"
+#include "artiplan/robot/trajectory.hpp"
 
 namespace artiplan::pipeline {
 
@@ -44,6 +46,21 @@ std::vector<StoryboardPanel> executed_panels(const LoopResult& result, int delta
   panels.push_back(std::move(last));
   return panels;
 }
+// The arms from above at every executed step: each plan's targets give its steps' grasps.
+void add_footprints(std::vector<StoryboardPanel>& panels, const LoopConfig& config, const LoopResult& result) {
+  const robot::CollisionChecker checker(*config.collision_geometry, config.arms, config.scene, config.object.object);
+  std::size_t first = 0;
+  while (first < result.log.size()) {
+    const std::size_t plan = result.log[first].plan;
+    std::size_t end = first;
+    while (end < result.log.size() && result.log[end].plan == plan) ++end;
+    std::vector<StoryboardPanel> part(panels.begin() + static_cast<std::ptrdiff_t>(first),
+                                      panels.begin() + static_cast<std::ptrdiff_t>(end));
+    add_arm_footprints(part, result.plans[plan].targets, checker, config.scene);
+    std::move(part.begin(), part.end(), panels.begin() + static_cast<std::ptrdiff_t>(first));
+    first = end;
+  }
+}
 }  // namespace
 
 std::string degrees_text(const std::vector<int>& steps, int granularity_deg) {
@@ -70,12 +87,20 @@ std::vector<ReportFile> run_report(const LoopConfig& config, const LoopResult& r
     const std::string suffix = p.replan == 0 ? "" : "-" + std::to_string(p.replan);
     files.push_back({"plan" + suffix + ".txt", p.plan_ipc});
     files.push_back({"targets" + suffix + ".json", robot::write_targets(p.targets, "baxter")});
+    if (p.trajectory) {
+      files.push_back({"trajectory" + suffix + ".json", robot::write_trajectory_json(*p.trajectory, "baxter")});
+      files.push_back({"trajectory" + suffix + ".csv", robot::write_trajectory_csv(*p.trajectory)});
+      files.push_back({"trajectory" + suffix + ".svg",
+                       robot::write_trajectory_svg(*p.trajectory, config.object.name + ", plan " +
+                                                                      std::to_string(p.replan) + ": joint positions")});
+    }
   }
   std::string log;
   for (const LogEntry& e : result.log) log += log_line(e, delta) + "\n";
   files.push_back({"log.jsonl", log});
-  files.push_back({"storyboard.svg", storyboard_svg(config.object.object, executed_panels(result, delta),
-                                                    degrees_of(config.goal_steps, delta),
+  std::vector<StoryboardPanel> panels = executed_panels(result, delta);
+  if (config.collision_geometry) add_footprints(panels, config, result);
+  files.push_back({"storyboard.svg", storyboard_svg(config.object.object, panels, degrees_of(config.goal_steps, delta),
                                                     config.object.name + ": " + std::to_string(result.log.size()) +
                                                         " steps, " + std::to_string(result.replans) + " replans")});
   const json summary{{"goal_reached", result.goal_reached},

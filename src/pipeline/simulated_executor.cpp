@@ -32,8 +32,8 @@ void SimulatedExecutor::execute(const articulated::DecodedStep& step, std::size_
   world_ = articulated::apply_rotation(world_, rotation);
   for (const Disturbance& d : options_.disturbances) {
     if (d.after_step != step_number || d.link == 0 || d.link > world_.size()) continue;
-    world_ = articulated::apply_rotation(world_, articulated::Rotation{d.link, d.degrees >= 0 ? +1 : -1,
-                                                                       std::abs(d.degrees)});
+    world_ = articulated::apply_rotation(world_,
+                                         articulated::Rotation{d.link, d.degrees >= 0 ? +1 : -1, std::abs(d.degrees)});
   }
 }
 

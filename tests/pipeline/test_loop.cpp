@@ -5,10 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "artiplan/perception/errors.hpp"
-
 #include "artiplan/articulated/object_file.hpp"
 #include "artiplan/perception/camera.hpp"
+#include "artiplan/perception/errors.hpp"
 #include "artiplan/perception/render.hpp"
 #include "artiplan/pipeline/collision.hpp"
 #include "artiplan/pipeline/executor.hpp"
@@ -181,10 +180,10 @@ TEST(Collision, CrossingAndFoldedLinksCollideAStraightChainDoesNot) {
   articulated::ArticulatedObject object;
   object.link_lengths = {0.2, 0.2, 0.2, 0.2};
   EXPECT_FALSE(self_colliding(object, {0, 0, 0, 0}));
-  EXPECT_FALSE(self_colliding(object, {0, 90, 180, 180}, 0.02));   // a U: l1 and l3 are 0.2 apart
-  EXPECT_TRUE(self_colliding(object, {0, 180, 0, 0}));             // l2 folded back onto l1
-  EXPECT_TRUE(self_colliding(object, {0, 90, 180, 270}, 0.02));    // a closed square: l4 ends on j1
-  EXPECT_TRUE(self_colliding(object, {0, 120, 240, 0}, 0.02));     // l3 crosses l1 region
+  EXPECT_FALSE(self_colliding(object, {0, 90, 180, 180}, 0.02));  // a U: l1 and l3 are 0.2 apart
+  EXPECT_TRUE(self_colliding(object, {0, 180, 0, 0}));            // l2 folded back onto l1
+  EXPECT_TRUE(self_colliding(object, {0, 90, 180, 270}, 0.02));   // a closed square: l4 ends on j1
+  EXPECT_TRUE(self_colliding(object, {0, 120, 240, 0}, 0.02));    // l3 crosses l1 region
 }
 
 TEST(Storyboard, DrawsOnePanelPerStepAndTheEnd) {

@@ -13,6 +13,7 @@
 #include "artiplan/pipeline/executor.hpp"
 #include "artiplan/pipeline/loop.hpp"
 #include "artiplan/pipeline/report.hpp"
+#include "artiplan/robot/collision.hpp"
 #include "artiplan/robot/scene.hpp"
 #include "artiplan/robot/targets.hpp"
 #include "artiplan/robot/urdf.hpp"
@@ -27,10 +28,10 @@ namespace fs = std::filesystem;
 struct RunArguments {
   std::vector<std::string> images;
   std::size_t frames = 1;
-  std::string object, camera, scene, goal_angles, goal_image, model = "conditional", engine = "auto",
-                                                                     out = "run";
+  std::string object, camera, scene, goal_angles, goal_image, model = "conditional", engine = "auto", out = "run";
   std::string robot, workspace;
   bool allow_collisions = false;
+  bool motions = false;
   int granularity = 90;
   double time_limit = 60;
   std::vector<std::string> disturbances;
@@ -83,7 +84,8 @@ class OutputDirectory {
       fs::remove(dir_ / name);
     for (const auto& entry : fs::directory_iterator(dir_)) {
       const std::string name = entry.path().filename().string();
-      if (name.rfind("plan-", 0) == 0 || name.rfind("targets-", 0) == 0) fs::remove(entry.path());
+      if (name.rfind("plan-", 0) == 0 || name.rfind("targets-", 0) == 0 || name.rfind("trajectory", 0) == 0)
+        fs::remove(entry.path());
     }
     fs::remove_all(partial_);
     fs::create_directories(partial_);
@@ -139,6 +141,13 @@ int run(const RunArguments& args) {
     config.scene = args.scene.empty() ? robot::Scene{} : robot::load_scene(args.scene);
     const std::string urdf = args.robot.empty() ? bundled_directory("robots") + "/baxter.urdf" : args.robot;
     config.arms = robot::make_arms(robot::RobotModel::from_file(urdf), config.scene);
+    if (args.robot.empty())  // the bundled Baxter's collision shapes: footprints always, motions with --motions
+      config.collision_geometry =
+          robot::load_collision_geometry(bundled_directory("robots") + "/baxter_collision.json");
+    config.plan_motions = args.motions;
+    if (args.motions && !config.collision_geometry)
+      throw std::invalid_argument(
+          "--motions needs the collision shapes of the robot; they are bundled for Baxter only");
     if (args.model != "basic" && args.model != "conditional")
       throw std::invalid_argument("--model must be basic or conditional, not " + args.model);
     config.perception.model = args.model == "basic" ? articulated::Model::basic : articulated::Model::conditional;
@@ -268,6 +277,8 @@ Command run_command() {
         app.add_option("--robot", args->robot, "URDF of the robot (default: the bundled Baxter)");
         app.add_option("--workspace", args->workspace,
                        "MIN_X,MAX_X,MIN_Y,MAX_Y: table area (m) plans keep the object in (seen and reachable)");
+        app.add_flag("--motions", args->motions,
+                     "plan and check both arms' motions (collisions, transits) and write timed trajectories");
         app.add_flag("--allow-self-collision", args->allow_collisions,
                      "let plans pass through configurations where the object lies on itself");
         app.add_option("--out", args->out, "output directory")->capture_default_str();

@@ -8,11 +8,13 @@
 #include <string>
 #include <vector>
 
+#include "artiplan/articulated/codec.hpp"
 #include "artiplan/articulated/decoding.hpp"
 #include "artiplan/articulated/encoding.hpp"
 #include "artiplan/articulated/object_file.hpp"
 #include "artiplan/pddl/parser.hpp"
 #include "artiplan/pipeline/collision.hpp"
+#include "artiplan/planner.hpp"
 #include "artiplan/robot/executability.hpp"
 #include "artiplan/robot/motion.hpp"
 #include "artiplan/search/search.hpp"
@@ -33,7 +35,7 @@ struct Case {
   std::vector<int> initial, goal;  // absolute orientations in steps of 90°
 };
 
-struct Outcome {
+struct CaseOutcome {
   bool solved = false;
   std::size_t length = 0;
   double planning_seconds = 0;
@@ -49,16 +51,16 @@ const char* name_of(Pruner p) {
                                      : "+ every joint turnable";
 }
 
-Outcome run(const Case& c, const pddl::Domain& domain, const std::vector<robot::Arm>& arms,
-            const robot::CollisionGeometry& geometry, Pruner pruner) {
-  Outcome outcome;
-  articulated::ProblemSpec spec;
-  spec.joints = c.object.num_links();
-  spec.initial_steps = c.initial;
-  spec.goal_steps = c.goal;
-  const std::string text = articulated::encode_problem(articulated::Model::conditional, spec);
-  const pddl::Problem problem = pddl::load_problem_string(text, domain, c.name);
-  const task::Task task = task::ground(domain, problem);
+CaseOutcome run(const Case& c, const pddl::Domain& domain, const std::vector<robot::Arm>& arms,
+                const robot::CollisionGeometry& geometry, Pruner pruner) {
+  CaseOutcome outcome;
+  const articulated::Codec codec(articulated::Model::conditional, c.object.num_links(), 90);
+  Planner planner = Planner::from_ast(domain, codec.problem(c.name, c.initial, c.goal));
+  if (const Outcome grounded = planner.ground(); !grounded.ok()) {
+    outcome.why = "cannot ground: " + grounded.message;
+    return outcome;
+  }
+  const articulated::Codec::Binding binding = codec.bind(planner.task());
   articulated::ArticulatedObject placed = c.object;
   robot::ExecutabilityOptions test_options;
   test_options.mode = pruner == Pruner::every_link ? robot::ExecutabilityOptions::Mode::every_link
@@ -74,26 +76,22 @@ Outcome run(const Case& c, const pddl::Domain& domain, const std::vector<robot::
   }
   search::SearchOptions options;
   options.limits.time_seconds = 60;
-  options.pruner = pipeline::configuration_pruner(task, articulated::Model::conditional, c.object.num_links(),
-                                                  [&](const std::vector<double>& absolute) {
-                                                    if (pipeline::self_colliding(placed, absolute, 0.02)) return false;
-                                                    return !executability || test(absolute);
-                                                  });
+  options.pruner = pipeline::configuration_pruner(binding, [&](const std::vector<double>& absolute) {
+    if (pipeline::self_colliding(placed, absolute, 0.02)) return false;
+    return !executability || test(absolute);
+  });
   const auto started = Clock::now();
-  const search::SearchResult result = search::solve(task, options);
+  const Outcome result = planner.solve(options);
   outcome.planning_seconds = seconds_since(started);
-  if (result.status != search::Status::solved) {
-    outcome.why += std::string("no plan: ") + search::to_string(result.status);
+  if (!result.solved()) {
+    outcome.why += std::string("no plan: ") + to_string(result.code);
     return outcome;
   }
   outcome.solved = true;
   outcome.length = result.plan.size();
   std::vector<articulated::ActionCall> calls;
-  for (task::OperatorId id : result.plan) {
-    const task::OperatorView op = task.op(id);
-    calls.push_back({std::string(op.name), {op.arguments.begin(), op.arguments.end()}});
-  }
-  const articulated::DecodedProblem decoded = articulated::decode_problem(domain, problem);
+  for (const plan::PlanStep& step : result.plan) calls.push_back({step.action, step.arguments});
+  const articulated::DecodedProblem decoded = codec.decoded(c.initial, c.goal);
   const std::vector<articulated::DecodedStep> steps = articulated::decode_plan(decoded, calls);
   const auto motion_started = Clock::now();
   const robot::MotionResult motions =
@@ -149,7 +147,7 @@ int main(int argc, char** argv) {
   for (const Case& c : cases) {
     const std::vector<robot::Arm> arms = robot::make_arms(model, c.scene);
     for (const Pruner pruner : {Pruner::self_collision, Pruner::every_link, Pruner::every_joint}) {
-      const Outcome o = run(c, domain, arms, geometry, pruner);
+      const CaseOutcome o = run(c, domain, arms, geometry, pruner);
       std::printf("| %s | %s | %s | %.3f | %s | %.2f | %s |\n", c.name.c_str(), name_of(pruner),
                   o.solved ? std::to_string(o.length).c_str() : "-", o.planning_seconds,
                   o.solved ? (o.executable ? "yes" : "no") : "-", o.motion_seconds, o.why.c_str());

@@ -5,9 +5,8 @@
 
 #include <cstdint>
 #include <memory>
-#include <vector>
-
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "artiplan/articulated/decoding.hpp"
 #include "artiplan/articulated/object_file.hpp"

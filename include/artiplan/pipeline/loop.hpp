@@ -14,8 +14,10 @@
 #include "artiplan/articulated/object_file.hpp"
 #include "artiplan/perception/perceive.hpp"
 #include "artiplan/pipeline/executor.hpp"
-#include "artiplan/robot/targets.hpp"
 #include "artiplan/planner.hpp"
+#include "artiplan/robot/collision.hpp"
+#include "artiplan/robot/motion.hpp"
+#include "artiplan/robot/targets.hpp"
 #include "artiplan/search/search.hpp"
 
 namespace artiplan::pipeline {
@@ -24,10 +26,10 @@ namespace artiplan::pipeline {
 class LoopError : public std::runtime_error {
  public:
   enum class Kind {
-    bad_input,    ///< inconsistent configuration (goal of the wrong size, granularity, domain file)
-    no_plan,      ///< the planner found no plan (unsolvable, limits, unsupported): see search_status
-    invalid_plan, ///< the validator rejected a plan (a planner bug: never expected)
-    unreachable,  ///< a step of the plan cannot be reached by any arm assignment
+    bad_input,     ///< inconsistent configuration (goal of the wrong size, granularity, domain file)
+    no_plan,       ///< the planner found no plan (unsolvable, limits, unsupported): see search_status
+    invalid_plan,  ///< the validator rejected a plan (a planner bug: never expected)
+    unreachable,   ///< a step of the plan cannot be reached by any arm assignment
   };
   LoopError(Kind kind, const std::string& message, search::Status status = search::Status::solved)
       : std::runtime_error(message), kind_(kind), search_status_(status) {}
@@ -56,13 +58,19 @@ class LoopError : public std::runtime_error {
 struct LoopConfig {
   articulated::ObjectDescription object;
   perception::CameraDescription camera;
-  perception::PerceptionOptions perception;   ///< model and granularity are taken from here
-  std::vector<int> goal_steps;                ///< absolute orientations of l1..ln in steps of δ
+  perception::PerceptionOptions perception;  ///< model and granularity are taken from here
+  std::vector<int> goal_steps;               ///< absolute orientations of l1..ln in steps of δ
   robot::Scene scene;
-  std::vector<robot::Arm> arms;               ///< from robot::make_arms
+  std::vector<robot::Arm> arms;  ///< from robot::make_arms
   robot::TargetOptions targets;
+  /// The robot's collision shapes (robot::load_collision_geometry). With them the storyboard draws the arms'
+  /// footprints; with `plan_motions` too, every plan's motions are planned and checked (robot::plan_motions:
+  /// collision-free waypoints and segments, transits, one timed trajectory) and a plan whose motions cannot be made
+  /// is refused as unreachable.
+  std::optional<robot::CollisionGeometry> collision_geometry;
+  bool plan_motions = false;
   search::SearchOptions search;
-  std::string domains_directory;              ///< where domains/articulated/*.pddl are
+  std::string domains_directory;  ///< where domains/articulated/*.pddl are
   /// The reading of the first image when the caller has already made it; run_loop then starts from it instead of
   /// capturing and perceiving a first image itself.
   std::optional<perception::Perception> first_perception;
@@ -73,10 +81,10 @@ struct LoopConfig {
   /// gripper (perception::IssueKind::tag_occluded) or a link whose readings disagree (unstable_link).
   std::size_t look_again = 2;
   std::size_t max_replans = 3;
-  std::size_t max_steps = 1000;               ///< executed steps, all plans together (a safety net)
+  std::size_t max_steps = 1000;  ///< executed steps, all plans together (a safety net)
   /// Plan only through configurations where the object does not lie on itself (a search pruner).
   bool collision_free = true;
-  double link_clearance_m = 0.02;             ///< half a link's width, for the collision test
+  double link_clearance_m = 0.02;  ///< half a link's width, for the collision test
   /// Where the object may go on the table (table frame, metres): seen by the camera and within the arms' reach.
   /// Plans keep every joint and the free end inside it. Empty (min > max): anywhere.
   struct Workspace {
@@ -90,12 +98,13 @@ struct LoopConfig {
 
 /// One plan made during the run (the first, then one per replan).
 struct PlanRecord {
-  std::size_t replan = 0;                     ///< 0 for the first plan
-  std::vector<int> from_steps;                ///< the perceived configuration it starts from (absolute steps)
+  std::size_t replan = 0;       ///< 0 for the first plan
+  std::vector<int> from_steps;  ///< the perceived configuration it starts from (absolute steps)
   std::string problem_pddl;
   std::string plan_ipc;
   std::vector<articulated::DecodedStep> steps;
   robot::TargetsResult targets;
+  std::optional<robot::Trajectory> trajectory;  ///< with LoopConfig::plan_motions: both arms, timed
   std::size_t optimal_length = 0;
   std::string engine;
   search::Statistics statistics;
@@ -103,24 +112,24 @@ struct PlanRecord {
 
 /// One executed step, as the execution log records it.
 struct LogEntry {
-  std::size_t step = 0;                       ///< executed steps so far, from 1
-  std::size_t plan = 0;                       ///< index into LoopResult::plans
-  std::string action;                         ///< "(increase-angle l1 l2 j2 d0 d90)"
-  std::vector<int> expected_steps;            ///< what the plan expects after the step
-  std::vector<int> perceived_steps;           ///< what the camera shows after it
+  std::size_t step = 0;              ///< executed steps so far, from 1
+  std::size_t plan = 0;              ///< index into LoopResult::plans
+  std::string action;                ///< "(increase-angle l1 l2 j2 d0 d90)"
+  std::vector<int> expected_steps;   ///< what the plan expects after the step
+  std::vector<int> perceived_steps;  ///< what the camera shows after it
   bool agrees = true;
-  bool replanned = false;                     ///< a replan followed this step
+  bool replanned = false;  ///< a replan followed this step
 };
 
 struct LoopResult {
   bool goal_reached = false;
-  std::string reason;                         ///< why not, when not
+  std::string reason;  ///< why not, when not
   std::size_t replans = 0;
-  std::vector<int> initial_steps;             ///< perceived at the start
-  std::vector<int> final_steps;               ///< perceived at the end
+  std::vector<int> initial_steps;  ///< perceived at the start
+  std::vector<int> final_steps;    ///< perceived at the end
   std::vector<PlanRecord> plans;
   std::vector<LogEntry> log;
-  std::size_t looked_again = 0;               ///< readings repeated after an occlusion or an unstable link
+  std::size_t looked_again = 0;  ///< readings repeated after an occlusion or an unstable link
 };
 
 /// Progress of a run (all calls on the caller's thread; the default does nothing).
