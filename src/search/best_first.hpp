@@ -32,7 +32,6 @@ struct BestFirstConfig {
   bool reopen = false;                ///< reopen states reached again more cheaply (A*)
   bool goal_test_at_generation = false;  ///< satisficing search: stop at the first goal generated
   std::int64_t cost_bound = std::numeric_limits<std::int64_t>::max();  ///< prune states with g >= bound
-  std::string name = "best-first";
 };
 
 class BestFirstSearch : public SearchBase {

@@ -40,7 +40,6 @@ Outcome run_gbfs(const EngineInput& in, bool lazy) {
   config.lazy = lazy;
   config.preferred_operators = in.options.preferred_operators;
   config.goal_test_at_generation = !lazy;
-  config.name = lazy ? "lazy-gbfs" : "gbfs";
   BestFirstSearch search(in.task, in.generator, in.options, in.guard, evaluator, config);
   return search.run();
 }
@@ -52,7 +51,6 @@ Outcome run_astar(const EngineInput& in, double weight, const std::string& name,
   BestFirstConfig config;
   config.reopen = true;
   config.cost_bound = cost_bound;
-  config.name = "astar";
   BestFirstSearch search(in.task, in.generator, in.options, in.guard, evaluator, config);
   return search.run();
 }
@@ -62,7 +60,6 @@ Outcome run_bfws(const EngineInput& in) {
   WidthEvaluator evaluator(in.task, 2, initial_relaxed_plan_atoms(in.task, ff.get()));
   BestFirstConfig config;
   config.goal_test_at_generation = true;
-  config.name = "bfws";
   BestFirstSearch search(in.task, in.generator, in.options, in.guard, evaluator, config);
   return search.run();
 }

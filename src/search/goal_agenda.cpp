@@ -424,7 +424,6 @@ Outcome best_first_agenda(const EngineInput& in, std::vector<std::vector<Conditi
   AgendaEvaluator evaluator(in.task, std::move(stages), 1);
   BestFirstConfig config;
   config.goal_test_at_generation = true;
-  config.name = "agenda";
   BestFirstSearch search(in.task, in.generator, in.options, in.guard, evaluator, config);
   return search.run();
 }

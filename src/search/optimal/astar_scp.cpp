@@ -29,7 +29,6 @@ Outcome run_astar_scp(const EngineInput& in) {
   AStarEvaluator evaluator(in.task, heuristic, 1.0);
   BestFirstConfig config;
   config.reopen = true;
-  config.name = "astar-scp";
   BestFirstSearch search(in.task, in.generator, in.options, in.guard, evaluator, config);
   Outcome outcome = search.run();
   in.guard.retained_bytes -= heuristic.memory_bytes();
