@@ -106,7 +106,9 @@ class Planner {
 
   /// Solves from another initial state, given as the facts of task() that hold (non-derived; every fact not
   /// listed is false). Never grounds again: facts must describe a state of the same task. A fact out of range,
-  /// a derived fact or two facts of one finite-domain variable give bad_input.
+  /// a derived fact or two facts of one finite-domain variable give bad_input. The search's compiled form of
+  /// the task is made on the first replan and kept for the next ones (the task is then not split into
+  /// independent parts: SearchOptions::decompose does not apply).
   Outcome solve_from(std::span<const task::FactId> initial_facts, search::SearchOptions options = {});
 
   /// Solves from another initial state given as ground atoms (the whole new :init, without numeric facts). The

@@ -81,6 +81,8 @@ struct Planner::State {
   pddl::Domain domain;
   pddl::Problem problem;
   std::optional<task::Task> task;
+  // The task compiled for search, kept for replanning (solve_from) once the first replan has made it.
+  std::unique_ptr<search::PreparedTask> prepared;
   task::GroundingStatistics grounding;
   // Built on first use after grounding: the fact of every ground atom, and the problem's initial atoms that
   // are no fact of the task (static, or true and never deleted), which a reused task silently assumes.
@@ -93,6 +95,7 @@ struct Planner::State {
   [[nodiscard]] double remaining() const { return budget.time_seconds - elapsed(); }
 
   void reset_task() {
+    prepared.reset();
     task.reset();
     fact_index.clear();
     fixed_initial_atoms.clear();
@@ -226,14 +229,23 @@ Outcome Planner::ground(const task::GroundingOptions& options) {
 
 namespace {
 
-Outcome run_search(const task::Task& task, search::SearchOptions options, double remaining_seconds,
-                   std::size_t budget_memory_mib) {
+// Searches `task`; with `prepared`, on its compiled form, made on the first call and then refreshed.
+Outcome run_search(const task::Task& task, std::unique_ptr<search::PreparedTask>* prepared,
+                   search::SearchOptions options, double remaining_seconds, std::size_t budget_memory_mib) {
   options.limits.time_seconds = std::min(options.limits.time_seconds, std::max(1e-3, remaining_seconds));
   if (options.limits.memory_mib == 0) options.limits.memory_mib = budget_memory_mib;
   Outcome outcome;
   search::SearchResult result;
   try {
-    result = search::solve(task, options);
+    if (prepared == nullptr) {
+      result = search::solve(task, options);
+    } else {
+      if (*prepared)
+        (*prepared)->refresh_initial_state();
+      else
+        *prepared = std::make_unique<search::PreparedTask>(task);
+      result = search::solve(**prepared, options);
+    }
   } catch (const std::bad_alloc&) {
     result.status = search::Status::memory_limit;
     result.message = "out of memory during search";
@@ -267,7 +279,7 @@ Outcome Planner::solve(search::SearchOptions options) {
   State& s = *state_;
   Outcome grounding = ground();
   if (!grounding.ok()) return grounding;
-  Outcome outcome = run_search(*s.task, std::move(options), s.remaining(), s.budget.memory_mib);
+  Outcome outcome = run_search(*s.task, nullptr, std::move(options), s.remaining(), s.budget.memory_mib);
   outcome.timings.parse_seconds = grounding.timings.parse_seconds;
   outcome.timings.ground_seconds = grounding.timings.ground_seconds;
   outcome.timings.total_seconds = s.elapsed();
@@ -295,7 +307,7 @@ Outcome Planner::solve_from(std::span<const task::FactId> initial_facts, search:
     init.push_back(std::move(a));
   }
   s.problem.init = std::move(init);
-  Outcome outcome = run_search(*s.task, std::move(options), s.remaining(), s.budget.memory_mib);
+  Outcome outcome = run_search(*s.task, &s.prepared, std::move(options), s.remaining(), s.budget.memory_mib);
   outcome.timings.ground_seconds = grounding.timings.ground_seconds;
   outcome.timings.total_seconds = s.elapsed();
   outcome.statistics.total_seconds = outcome.timings.total_seconds;
@@ -336,7 +348,7 @@ Outcome Planner::solve_from(const std::vector<pddl::Atom>& initial_atoms, search
   }
   if (representable) {
     s.problem.init = initial_atoms;
-    Outcome outcome = run_search(*s.task, std::move(options), s.remaining(), s.budget.memory_mib);
+    Outcome outcome = run_search(*s.task, &s.prepared, std::move(options), s.remaining(), s.budget.memory_mib);
     outcome.timings.total_seconds = s.elapsed();
     outcome.statistics.total_seconds = outcome.timings.total_seconds;
     return outcome;

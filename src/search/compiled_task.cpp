@@ -7,7 +7,9 @@ namespace artiplan::search::detail {
 
 namespace {
 
-std::uint32_t to_u32(std::size_t n) { return static_cast<std::uint32_t>(n); }
+std::uint32_t to_u32(std::size_t n) {
+  return static_cast<std::uint32_t>(n);
+}
 
 /// False when two conditions in [begin, end) cannot hold together.
 bool consistent(std::span<const Condition> conditions) {
@@ -185,12 +187,16 @@ CompiledTask::CompiledTask(const task::Task& t) : task(t) {
 
   // ---- goal and initial state (derived variables are filled in by the axiom evaluator)
   for (const task::Literal& l : task.goal()) goal.push_back(to_condition(l));
+  refresh_initial_state();
+}
+
+void CompiledTask::refresh_initial_state() {
   initial_state.assign(layout.words(), 0);
-  for (std::uint32_t v = 0; v < num_vars; ++v)
+  for (std::uint32_t v = 0; v < domain_size.size(); ++v)
     layout.set(initial_state.data(), v, none_value[v] < domain_size[v] ? none_value[v] : 0U);
   for (task::FactId f : task.initial_facts()) {
-    const Assignment a = atom_of(f);
-    layout.set(initial_state.data(), a.var, a.value);
+    const task::FactInfo& info = task.fact(f);
+    layout.set(initial_state.data(), info.variable, info.value);
   }
 }
 

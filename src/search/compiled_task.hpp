@@ -64,6 +64,8 @@ struct CompiledAxiom {
 class CompiledTask {
  public:
   explicit CompiledTask(const task::Task& task);
+  /// Packs task.initial_facts() into initial_state again (after Task::replace_initial).
+  void refresh_initial_state();
 
   const task::Task& task;
   StateLayout layout;

@@ -4,13 +4,17 @@
 
 #include <algorithm>
 #include <functional>
+#include <memory>
 #include <new>
 #include <stdexcept>
+#include <utility>
 
 #include "artiplan/search/heuristic.hpp"
+#include "search/compiled_task.hpp"
 #include "search/decomposition.hpp"
 #include "search/engines.hpp"
 #include "search/optimal/astar_scp.hpp"
+#include "search/successor_generator.hpp"
 
 namespace artiplan::search {
 
@@ -131,7 +135,10 @@ std::string check_options(const SearchOptions& options) {
   return {};
 }
 
-SearchResult run_engine(const task::Task& task, const SearchOptions& given, const EngineSpec& spec) {
+// Runs the engine on a compiled task; `compile` builds it (or hands out a prepared one) inside the limit guard, so
+// that the time it takes counts against the limit.
+template <typename Compile>
+SearchResult run_compiled(const SearchOptions& given, const EngineSpec& spec, Compile compile) {
   SearchOptions options = given;
   if (options.limits.memory_mib != 0 && options.limits.memory_baseline_bytes == 0)
     options.limits.memory_baseline_bytes = detail::resident_bytes();
@@ -139,8 +146,9 @@ SearchResult run_engine(const task::Task& task, const SearchOptions& given, cons
   result.engine = spec.info.name;
   detail::LimitGuard guard(options.limits, options.observer, result.statistics);
   try {
-    const detail::CompiledTask compiled(task);
-    const detail::SuccessorGenerator generator(compiled);
+    const auto [compiled_pointer, generator_pointer] = compile();
+    const detail::CompiledTask& compiled = *compiled_pointer;
+    const detail::SuccessorGenerator& generator = *generator_pointer;
     detail::SearchContext context(compiled, generator);
     const EngineInput input{compiled, generator, options, guard, context};
     // Building the compiled task and the generator of a task with millions of conditional effects takes a
@@ -173,6 +181,16 @@ SearchResult run_engine(const task::Task& task, const SearchOptions& given, cons
   return result;
 }
 
+SearchResult run_engine(const task::Task& task, const SearchOptions& options, const EngineSpec& spec) {
+  std::unique_ptr<detail::CompiledTask> compiled;
+  std::unique_ptr<detail::SuccessorGenerator> generator;
+  return run_compiled(options, spec, [&] {
+    compiled = std::make_unique<detail::CompiledTask>(task);
+    generator = std::make_unique<detail::SuccessorGenerator>(*compiled);
+    return std::pair{compiled.get(), generator.get()};
+  });
+}
+
 }  // namespace
 
 std::vector<EngineInfo> engines() {
@@ -181,20 +199,55 @@ std::vector<EngineInfo> engines() {
   return infos;
 }
 
-SearchResult solve(const task::Task& task, const SearchOptions& options) {
+namespace {
+// The engine `options` name, if it exists and can handle `task`; otherwise the refusal to return.
+const EngineSpec* find_engine(const task::Task& task, const SearchOptions& options, SearchResult& refusal) {
   const auto& table = engine_table();
   const auto spec =
       std::find_if(table.begin(), table.end(), [&](const EngineSpec& e) { return e.info.name == options.engine; });
+  std::string problem;
   if (spec == table.end())
-    return refuse(options.engine, "unknown engine '" + options.engine + "'; engines: " + engine_list());
-  if (std::string problem = check_options(options); !problem.empty()) return refuse(options.engine, problem);
-  if (std::string missing = missing_support(spec->info, task); !missing.empty()) return refuse(options.engine, missing);
+    problem = "unknown engine '" + options.engine + "'; engines: " + engine_list();
+  else if (problem = check_options(options); problem.empty())
+    problem = missing_support(spec->info, task);
+  if (problem.empty()) return &*spec;
+  refusal = refuse(options.engine, problem);
+  return nullptr;
+}
+}  // namespace
+
+SearchResult solve(const task::Task& task, const SearchOptions& options) {
+  SearchResult refusal;
+  const EngineSpec* spec = find_engine(task, options, refusal);
+  if (spec == nullptr) return refusal;
   if (options.decompose && !options.pruner) {
     if (auto split = detail::solve_by_parts(
             task, options, [&](const task::Task& part, const SearchOptions& o) { return run_engine(part, o, *spec); }))
       return *split;
   }
   return run_engine(task, options, *spec);
+}
+
+struct PreparedTask::Impl {
+  explicit Impl(const task::Task& task) : compiled(task), generator(compiled) {}
+  detail::CompiledTask compiled;
+  detail::SuccessorGenerator generator;
+};
+
+PreparedTask::PreparedTask(const task::Task& task) : impl_(std::make_unique<Impl>(task)) {}
+PreparedTask::~PreparedTask() = default;
+void PreparedTask::refresh_initial_state() {
+  impl_->compiled.refresh_initial_state();
+}
+const task::Task& PreparedTask::task() const {
+  return impl_->compiled.task;
+}
+
+SearchResult solve(PreparedTask& prepared, const SearchOptions& options) {
+  SearchResult refusal;
+  const EngineSpec* spec = find_engine(prepared.task(), options, refusal);
+  if (spec == nullptr) return refusal;
+  return run_compiled(options, *spec, [&] { return std::pair{&prepared.impl_->compiled, &prepared.impl_->generator}; });
 }
 
 }  // namespace artiplan::search

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -103,6 +104,29 @@ struct SearchResult {
 /// Solves a task. Never throws for search outcomes; an unknown engine name or an engine that cannot handle the
 /// task yields Status::unsupported with a message naming what is missing and which engine can.
 SearchResult solve(const task::Task& task, const SearchOptions& options);
+
+/// A task compiled once for repeated searches (replanning): the packed layout, the compiled operators and the
+/// successor generator are kept; refresh_initial_state() re-reads only the task's initial state. The task must
+/// outlive it and must not change but through Task::replace_initial.
+class PreparedTask {
+ public:
+  explicit PreparedTask(const task::Task& task);
+  ~PreparedTask();
+  PreparedTask(const PreparedTask&) = delete;
+  PreparedTask& operator=(const PreparedTask&) = delete;
+  /// Call after Task::replace_initial.
+  void refresh_initial_state();
+  [[nodiscard]] const task::Task& task() const;
+
+ private:
+  friend SearchResult solve(PreparedTask& prepared, const SearchOptions& options);
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// solve() on a prepared task: the same engines and outcomes, without compiling the task again. The task is not
+/// split into independent parts (SearchOptions::decompose is ignored).
+SearchResult solve(PreparedTask& prepared, const SearchOptions& options);
 
 /// Names of the engines that `SearchOptions::engine` accepts, with a one-line description each.
 struct EngineInfo {
