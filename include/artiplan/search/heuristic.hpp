@@ -1,5 +1,5 @@
 #pragma once
-// Heuristics over a grounded Task. (Interface agreed between the search engines and the heuristics.)
+// Heuristics over a grounded Task.
 
 #include <cstdint>
 #include <functional>
@@ -27,7 +27,6 @@ class Heuristic {
   /// The fact ids in the last relaxed plan's supporting set, or nothing (for BFWS novelty partitions).
   [[nodiscard]] virtual std::span<const task::FactId> relaxed_plan_facts() const { return {}; }
 
-  // ---- additions by the search module
   /// Lets a long evaluate() give up: `stop` is asked every few thousand steps of the computation (it should be
   /// cheap, e.g. a clock read against a deadline); once it answers true, evaluate() returns at once with a
   /// meaningless value and interrupted() is true until the next evaluate(). An empty function (the default)

@@ -1,6 +1,5 @@
 #pragma once
 // The search front door: solve a grounded Task with a named engine, under limits, with an observer.
-// (Interface agreed between modules; the search module may add to it but not change what is here.)
 
 #include <cstdint>
 #include <functional>
@@ -74,7 +73,6 @@ struct SearchOptions {
   bool anytime = false;          ///< keep improving plan cost until the time limit
   Observer* observer = nullptr;  ///< not owned; may be null
   StatePruner pruner;            ///< may be empty
-  // ---- additions by the search module
   bool preferred_operators = true;  ///< gbfs / lazy-gbfs: a second open list for the heuristic's helpful actions
   /// Split a task whose variables fall into independent parts (no operator, goal or axiom links them) and
   /// solve each part on its own, concatenating the plans (optimal parts give an optimal whole). Never done

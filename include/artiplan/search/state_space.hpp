@@ -1,7 +1,6 @@
 #pragma once
 // Explicit access to the planner's own state space (packed states, successor generator), for tests and
-// embedding programs that want to step through a task. (Interface agreed between modules; the search module
-// may add to it but not change what is here.)
+// embedding programs that want to step through a task.
 
 #include <cstdint>
 #include <memory>
