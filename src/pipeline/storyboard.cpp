@@ -230,11 +230,12 @@ std::string storyboard_svg(const articulated::ArticulatedObject& object, const s
     }
     const std::vector<articulated::Point2> points = articulated::chain_points(object, panel.absolute_deg);
     // The hidden link l0: a short stub behind j1 along the base heading.
-    const double stub = extent * 0.12;
+    const double hidden_link = extent * 0.12;
     const double heading = object.base.theta_deg * std::numbers::pi / 180;
-    polyline(svg, view,
-             {{object.base.x - stub * std::cos(heading), object.base.y - stub * std::sin(heading)}, points[0]},
-             "stroke=\"#bbb\" stroke-width=\"5\"");
+    polyline(
+        svg, view,
+        {{object.base.x - hidden_link * std::cos(heading), object.base.y - hidden_link * std::sin(heading)}, points[0]},
+        "stroke=\"#bbb\" stroke-width=\"5\"");
     polyline(svg, view, points, "stroke=\"#345\" stroke-width=\"5\" stroke-linecap=\"round\"");
     for (std::size_t j = 0; j + 1 < points.size(); ++j) dot(svg, view, points[j], 3.5, "fill=\"#fff\" stroke=\"#345\"");
     if (panel.joint >= 1 && panel.joint < points.size()) {

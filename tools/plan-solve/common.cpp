@@ -8,8 +8,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "artiplan/planner.hpp"
-
 namespace artiplan::cli {
 
 std::string domains_directory() {
@@ -45,10 +43,6 @@ void write_file(const std::string& path, const std::string& text) {
   std::error_code error;
   std::filesystem::rename(temporary, path, error);
   if (error) throw std::runtime_error("cannot write " + path + ": " + error.message());
-}
-
-int exit_code_for(search::Status status) {
-  return exit_code(code_of(status));
 }
 
 }  // namespace artiplan::cli

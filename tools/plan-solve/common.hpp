@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "artiplan/outcome.hpp"
-#include "artiplan/search/search.hpp"
 
 namespace artiplan::cli {
 
@@ -34,9 +33,6 @@ struct Command {
   std::string description;
   Registration registration;
 };
-
-/// The documented exit code of a search outcome (exit_ok for solved).
-int exit_code_for(search::Status status);
 
 /// Directory of the bundled domains (domains/ of the source tree, or the installed copy; $ARTIPLAN_DOMAINS wins).
 std::string domains_directory();
