@@ -49,6 +49,9 @@ Outcome run_auto(const EngineInput& in) {
   stages.push_back({"lama", [](const EngineInput& s) { return run_lama(s); }, 0.5});
   stages.push_back({"bfws", [](const EngineInput& s) { return run_bfws(s); }, 0.5});
   stages.push_back({"lazy-gbfs", [](const EngineInput& s) { return run_gbfs(s, true); }, 0.5});
+  // Eager greedy search picks the best successor where the lazy searches commit to the first improving one;
+  // that matters where such a commitment leads into dead ends the heuristic does not see (pathways, citycar).
+  stages.push_back({"gbfs", [](const EngineInput& s) { return run_gbfs(s, false); }, 0.5});
   Outcome outcome = run_interleaved(in, stages);
   outcome.stages.insert(outcome.stages.begin(), first.stages.begin(), first.stages.end());
   for (const StageStatistics& stage : outcome.stages)

@@ -49,8 +49,8 @@ struct EngineSpec {
 // An immutable table of capabilities (no state: two planners in one process share nothing through it).
 const std::vector<EngineSpec>& engine_table() {
   static const std::vector<EngineSpec> table = {
-      {{"auto", "the default: a portfolio (goal agenda, BFWS, lazy greedy hFF) tuned on the bundled benchmarks", true,
-        true, true, false},
+      {{"auto", "the default: interleaved portfolio (goal agenda, LAMA, BFWS, lazy and eager greedy hFF)", true, true,
+        true, false},
        [](const EngineInput& in) { return detail::run_auto(in); }},
       {{"lama",
         "LAMA's search: lazy greedy best-first alternating hFF and landmark-count queues with preferred "

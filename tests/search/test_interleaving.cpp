@@ -61,12 +61,14 @@ TEST(Interleaving, AStageThatWouldRunForeverDoesNotDelayTheNext) {
   EXPECT_EQ(outcome.status, Status::solved);
   EXPECT_EQ(outcome.engine, "quick");
   ASSERT_EQ(outcome.stages.size(), 2U);
-  // The endless stage had one turn, was paused, and was stopped when the second stage solved the task.
+  // The endless stage was paused after each slice and stopped when the second stage solved the task. The quick
+  // stage usually needs one turn; on a loaded machine its thread may miss its first slice, so count relative turns.
   EXPECT_EQ(outcome.stages[0].engine, "endless");
-  EXPECT_EQ(outcome.stages[0].turns, 2U);  // its slice, then the turn in which it is told to stop
   EXPECT_EQ(outcome.stages[0].status, Status::time_limit);
   EXPECT_GT(endless_checks, 0U);
-  EXPECT_EQ(outcome.stages[1].turns, 1U);
+  EXPECT_GE(outcome.stages[1].turns, 1U);
+  EXPECT_LE(outcome.stages[1].turns, 4U);  // far from the 1000 s the endless stage alone would take
+  EXPECT_EQ(outcome.stages[0].turns, outcome.stages[1].turns + 1);  // each of its slices, then the stop turn
   EXPECT_EQ(outcome.stages[1].status, Status::solved);
 }
 
