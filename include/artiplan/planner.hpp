@@ -101,7 +101,9 @@ class Planner {
   [[nodiscard]] const task::GroundingStatistics& grounding_statistics() const;
 
   /// Grounds if needed and solves. The time limit is the tighter of the budget's remaining time and
-  /// options.limits; the memory limit is options.limits.memory_mib, or the budget's when that is 0.
+  /// options.limits; the memory limit is options.limits.memory_mib, or the budget's when that is 0. An unknown
+  /// engine or options it does not take (search::check_engine_options) give bad_input before anything is
+  /// grounded; so they do for solve_from.
   Outcome solve(search::SearchOptions options = {});
 
   /// Solves from another initial state, given as the facts of task() that hold (non-derived; every fact not

@@ -270,12 +270,6 @@ DecodedProblem decode_problem(const pddl::Domain& domain, const pddl::Problem& p
 
 namespace {
 
-std::string call_text(const ActionCall& call) {
-  std::string text = "(" + call.name;
-  for (const std::string& argument : call.arguments) text += " " + argument;
-  return text + ")";
-}
-
 std::string lower(std::string text) {
   for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return text;
@@ -291,7 +285,7 @@ std::unordered_map<std::string, std::size_t> index_names(const std::vector<std::
 
 }  // namespace
 
-std::vector<DecodedStep> decode_plan(const DecodedProblem& problem, const std::vector<ActionCall>& plan) {
+std::vector<DecodedStep> decode_plan(const DecodedProblem& problem, const plan::Plan& plan) {
   const int delta = problem.granularity_deg;
   const int per_turn = steps_per_turn(delta);
   const std::size_t n = problem.joints;
@@ -319,11 +313,11 @@ std::vector<DecodedStep> decode_plan(const DecodedProblem& problem, const std::v
   std::vector<DecodedStep> steps;
   steps.reserve(plan.size());
   for (std::size_t s = 0; s < plan.size(); ++s) {
-    const ActionCall& call = plan[s];
+    const plan::PlanStep& call = plan[s];
     auto fail = [&](const std::string& why) {
-      throw std::invalid_argument("plan step " + std::to_string(s + 1) + " " + call_text(call) + ": " + why);
+      throw std::invalid_argument("plan step " + std::to_string(s + 1) + " " + call.str() + ": " + why);
     };
-    const std::string name = lower(call.name);
+    const std::string name = lower(call.action);
     int direction = 0;
     if (name == "increase-angle")
       direction = +1;

@@ -183,13 +183,13 @@ std::vector<double> apply_rotation(const std::vector<double>& absolute, const Si
   return after;
 }
 
-SidedRotation variant_rotation(Variant variant, const ProblemSpec& spec, const ActionCall& call) {
+SidedRotation variant_rotation(Variant variant, const ProblemSpec& spec, const plan::PlanStep& call) {
   const Names names = names_of(variant);
-  const std::string action = lower(call.name);
+  const std::string action = lower(call.action);
   const bool authors = variant == Variant::authors;
   const std::size_t arity = authors ? 5 : 2;
   auto fail = [&](const std::string& why) -> SidedRotation {
-    throw std::invalid_argument("(" + call.name + " ...): " + why);
+    throw std::invalid_argument("(" + call.action + " ...): " + why);
   };
   int direction = 0;
   if (action == (authors ? "increaseangle" : "turn-ccw")) direction = +1;

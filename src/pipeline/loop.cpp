@@ -83,9 +83,7 @@ class LoopPlanner {
       throw LoopError(LoopError::Kind::invalid_plan, "the planner's plan failed validation: " + validation.summary());
 
     const articulated::DecodedProblem decoded = codec_.decoded(perceived.configuration_steps, config_.goal_steps);
-    std::vector<articulated::ActionCall> calls;
-    for (const plan::PlanStep& step : outcome.plan) calls.push_back({step.action, step.arguments});
-    record.steps = articulated::decode_plan(decoded, calls);
+    record.steps = articulated::decode_plan(decoded, outcome.plan);
     record.optimal_length =
         articulated::optimal_plan_length(decoded.initial_absolute, decoded.goal_absolute, decoded.granularity_deg);
     if (config_.plan_motions && config_.collision_geometry) {
@@ -198,9 +196,7 @@ LoopResult run_loop(const LoopConfig& config, Executor& executor, LoopObserver* 
       LogEntry entry;
       entry.step = executed;
       entry.plan = result.plans.size() - 1;
-      entry.action = "(" + step.action.name;
-      for (const std::string& a : step.action.arguments) entry.action += " " + a;
-      entry.action += ")";
+      entry.action = step.action.str();
       entry.expected_steps = to_steps(step.absolute_after, delta);
       entry.perceived_steps = seen.configuration_steps;
       entry.agrees = entry.expected_steps == entry.perceived_steps;

@@ -4,7 +4,7 @@
 
 namespace artiplan::plan::detail {
 
-void recompute_derived(const CompiledTask& task, GroundAtomTable& atoms, AtomSet& state,
+void recompute_derived(const ValidationModel& task, GroundAtomTable& atoms, AtomSet& state,
                        std::vector<AtomId>& derived_true, std::vector<ObjectId>& binding) {
   for (AtomId id : derived_true) state.erase(id);
   derived_true.clear();

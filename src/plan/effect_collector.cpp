@@ -2,7 +2,7 @@
 
 namespace artiplan::plan::detail {
 
-void collect_effects(const CompiledTask& task, const EffNode& effect, Evaluator& evaluator, GroundAtomTable& atoms,
+void collect_effects(const ValidationModel& task, const EffNode& effect, Evaluator& evaluator, GroundAtomTable& atoms,
                      CollectedEffects& out) {
   using K = EffNode::Kind;
   switch (effect.kind) {

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "plan/compiled_task.hpp"
 #include "plan/evaluator.hpp"
+#include "plan/validation_model.hpp"
 
 namespace artiplan::plan::detail {
 
@@ -26,7 +26,7 @@ struct CollectedEffects {
 };
 
 /// Adds to `out` what `effect` does under the evaluator's binding; new atoms are interned in `atoms`.
-void collect_effects(const CompiledTask& task, const EffNode& effect, Evaluator& evaluator, GroundAtomTable& atoms,
+void collect_effects(const ValidationModel& task, const EffNode& effect, Evaluator& evaluator, GroundAtomTable& atoms,
                      CollectedEffects& out);
 
 }  // namespace artiplan::plan::detail

@@ -3,8 +3,8 @@
 
 #include <vector>
 
-#include "plan/compiled_task.hpp"
 #include "plan/ground_atom_table.hpp"
+#include "plan/validation_model.hpp"
 
 namespace artiplan::plan::detail {
 

@@ -2,13 +2,13 @@
 
 namespace artiplan::plan::detail {
 
-std::string atom_text(const CompiledTask& task, const GroundAtomTable& atoms, AtomId id) {
+std::string atom_text(const ValidationModel& task, const GroundAtomTable& atoms, AtomId id) {
   std::string text = "(" + task.predicates[atoms.predicate(id)].name;
   for (std::uint32_t o : atoms.arguments(id)) text += " " + task.objects->name(o);
   return text + ")";
 }
 
-GroundPrinter::GroundPrinter(const CompiledTask& task, const SlotNames& names, std::vector<ObjectId>& binding,
+GroundPrinter::GroundPrinter(const ValidationModel& task, const SlotNames& names, std::vector<ObjectId>& binding,
                              std::size_t bound_slots)
     : task_(task), names_(names), binding_(binding), bound_(names.size(), false) {
   for (std::size_t i = 0; i < bound_slots && i < bound_.size(); ++i) bound_[i] = true;

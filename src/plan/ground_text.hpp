@@ -5,17 +5,17 @@
 #include <string>
 #include <vector>
 
-#include "plan/compiled_task.hpp"
 #include "plan/evaluator.hpp"
+#include "plan/validation_model.hpp"
 
 namespace artiplan::plan::detail {
 
-std::string atom_text(const CompiledTask& task, const GroundAtomTable& atoms, AtomId id);
+std::string atom_text(const ValidationModel& task, const GroundAtomTable& atoms, AtomId id);
 
 class GroundPrinter {
  public:
   /// Slots below `bound_slots` print as their objects, the others as their variable names.
-  GroundPrinter(const CompiledTask& task, const SlotNames& names, std::vector<ObjectId>& binding,
+  GroundPrinter(const ValidationModel& task, const SlotNames& names, std::vector<ObjectId>& binding,
                 std::size_t bound_slots);
 
   [[nodiscard]] std::string text(const CompiledAtom& atom) const;
@@ -33,7 +33,7 @@ class GroundPrinter {
   [[nodiscard]] std::string variables(const Quantifier& q) const;
   [[nodiscard]] std::string filters(const Quantifier& q) const;
 
-  const CompiledTask& task_;
+  const ValidationModel& task_;
   const SlotNames& names_;
   std::vector<ObjectId>& binding_;
   std::vector<bool> bound_;

@@ -3,18 +3,18 @@
 #include <algorithm>
 
 #include "artiplan/plan/validator.hpp"
-#include "plan/compiled_task.hpp"
 #include "plan/derived_closure.hpp"
 #include "plan/effect_collector.hpp"
 #include "plan/evaluator.hpp"
 #include "plan/ground_text.hpp"
+#include "plan/validation_model.hpp"
 
 namespace artiplan::plan {
 
 using namespace detail;
 
 struct PlanExecutor::Impl {
-  CompiledTask task;
+  ValidationModel task;
   bool ok = false;
   CompileError error;
   GroundAtomTable atoms;
@@ -112,7 +112,7 @@ PlanExecutor::StepOutcome PlanExecutor::Impl::apply(const PlanStep& step) {
 
 PlanExecutor::PlanExecutor(const pddl::Domain& domain, const pddl::Problem& problem)
     : impl_(std::make_unique<Impl>()) {
-  impl_->ok = compile_task(domain, problem, impl_->task, impl_->error);
+  impl_->ok = compile_validation_model(domain, problem, impl_->task, impl_->error);
   if (!impl_->ok) return;
   impl_->binding.assign(std::max<std::size_t>(impl_->task.max_slots, 1), 0);
   impl_->reset();

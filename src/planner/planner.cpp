@@ -47,6 +47,12 @@ Outcome failure(Code code, std::string message) {
   return outcome;
 }
 
+// bad_input naming the engine and the option when `options` do not suit the engine; ok otherwise.
+Outcome check_options(const search::SearchOptions& options) {
+  std::string problem = search::check_engine_options(options.engine, options.engine_options);
+  return problem.empty() ? Outcome{} : failure(Code::bad_input, std::move(problem));
+}
+
 }  // namespace
 
 Code code_of(search::Status status) {
@@ -277,6 +283,7 @@ Outcome run_search(const task::Task& task, std::unique_ptr<search::PreparedTask>
 
 Outcome Planner::solve(search::SearchOptions options) {
   State& s = *state_;
+  if (Outcome checked = check_options(options); !checked.ok()) return checked;
   Outcome grounding = ground();
   if (!grounding.ok()) return grounding;
   Outcome outcome = run_search(*s.task, nullptr, std::move(options), s.remaining(), s.budget.memory_mib);
@@ -289,6 +296,7 @@ Outcome Planner::solve(search::SearchOptions options) {
 
 Outcome Planner::solve_from(std::span<const task::FactId> initial_facts, search::SearchOptions options) {
   State& s = *state_;
+  if (Outcome checked = check_options(options); !checked.ok()) return checked;
   Outcome grounding = ground();
   if (!grounding.ok()) return grounding;
   try {
@@ -316,6 +324,7 @@ Outcome Planner::solve_from(std::span<const task::FactId> initial_facts, search:
 
 Outcome Planner::solve_from(const std::vector<pddl::Atom>& initial_atoms, search::SearchOptions options) {
   State& s = *state_;
+  if (Outcome checked = check_options(options); !checked.ok()) return checked;
   Outcome grounding = ground();
   if (!grounding.ok()) return grounding;
   s.index();

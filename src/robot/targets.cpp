@@ -200,12 +200,6 @@ std::string format_position(const Eigen::Vector3d& p) {
   return text.str();
 }
 
-std::string format_call(const articulated::ActionCall& call) {
-  std::string text = "(" + call.name;
-  for (const std::string& argument : call.arguments) text += " " + argument;
-  return text + ")";
-}
-
 }  // namespace
 
 std::string ArmFailure::describe() const {
@@ -221,7 +215,7 @@ std::string ArmFailure::describe() const {
 
 std::string InfeasibleStep::describe() const {
   std::ostringstream text;
-  text << "step " << index << " " << format_call(action) << " (j" << rotation.joint << " "
+  text << "step " << index << " " << action.str() << " (j" << rotation.joint << " "
        << (rotation.direction > 0 ? "+" : "-") << rotation.angle_deg << " deg): ";
   if (!reason.empty()) {
     text << reason;

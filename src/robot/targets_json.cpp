@@ -65,7 +65,7 @@ std::string write_targets(const TargetsResult& result, const std::string& robot_
                            {"pose", pose_json(waypoint.pose)},
                            {"joints", joints_json(names_of(step.rotating.arm), waypoint.q)}});
     document["steps"].push_back({{"step", step.index},
-                                 {"action", step.action.name},
+                                 {"action", step.action.action},
                                  {"arguments", step.action.arguments},
                                  {"joint", "j" + std::to_string(step.rotation.joint)},
                                  {"direction", step.rotation.direction},
@@ -90,7 +90,7 @@ std::string write_targets(const TargetsResult& result, const std::string& robot_
     json failures = json::array();
     for (const ArmFailure& failure : step.failures) failures.push_back(failure_json(failure));
     document["infeasible"].push_back({{"step", step.index},
-                                      {"action", step.action.name},
+                                      {"action", step.action.action},
                                       {"arguments", step.action.arguments},
                                       {"joint", "j" + std::to_string(step.rotation.joint)},
                                       {"direction", step.rotation.direction},

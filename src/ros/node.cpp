@@ -103,12 +103,6 @@ void apply_calibration(const CameraCalibration& calibration, perception::CameraD
     camera.distortion[i] = calibration.d[i];
 }
 
-std::string action_text(const articulated::ActionCall& action) {
-  std::string text = "(" + action.name;
-  for (const std::string& a : action.arguments) text += " " + a;
-  return text + ")";
-}
-
 class Node : public pipeline::LoopObserver {
  public:
   explicit Node(NodeSettings settings) : settings_(std::move(settings)) {
@@ -127,7 +121,7 @@ class Node : public pipeline::LoopObserver {
     PlanMessage message;
     message.replan = static_cast<unsigned>(plan.replan);
     message.from_steps = plan.from_steps;
-    for (const articulated::DecodedStep& step : plan.steps) message.actions.push_back(action_text(step.action));
+    for (const articulated::DecodedStep& step : plan.steps) message.actions.push_back(step.action.str());
     message.engine = plan.engine;
     message.optimal_length = static_cast<unsigned>(plan.optimal_length);
     interface_->publish_plan(message);

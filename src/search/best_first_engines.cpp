@@ -32,13 +32,13 @@ Outcome no_heuristic(const std::string& name) {
 }  // namespace
 
 Outcome run_gbfs(const EngineInput& in, bool lazy) {
-  const std::string name = in.options.heuristic.empty() ? "ff" : in.options.heuristic;
+  const std::string& name = in.settings.choice("heuristic");
   auto heuristic = heuristic_for(in, name);
   if (!heuristic) return no_heuristic(name);
   GreedyEvaluator evaluator(in.task, *heuristic);
   BestFirstConfig config;
   config.lazy = lazy;
-  config.preferred_operators = in.options.preferred_operators;
+  config.preferred_operators = in.settings.flag("preferred-operators");
   config.goal_test_at_generation = !lazy;
   BestFirstSearch search(in.task, in.generator, in.options, in.guard, evaluator, config);
   return search.run();

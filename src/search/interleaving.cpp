@@ -78,7 +78,7 @@ Outcome run_interleaved(const EngineInput& in, const std::vector<Stage>& stages,
     Running& r = running[i];
     baton.wait_for(i);
     try {
-      const EngineInput input{in.task, in.generator, r.options, *r.guard, in.context};
+      const EngineInput input{in.task, in.generator, r.options, *r.guard, in.context, in.settings};
       r.outcome = r.stage->run(input);
     } catch (const std::bad_alloc&) {
       r.outcome = Outcome{};

@@ -33,7 +33,7 @@ Outcome run_lama(const EngineInput& in) {
     return with_status(Status::unsolvable, "a landmark is unreachable even in the delete relaxation: no plan exists");
   landmarks::LandmarkCount count(in.task, graph, true);
   LamaConfig config;
-  config.preferred_operators = in.options.preferred_operators;
+  config.preferred_operators = in.settings.flag("preferred-operators");
   LamaSearch search(in.task, in.generator, in.options, in.guard, *ff, graph.size() > 0 ? &count : nullptr, config);
   return search.run();
 }
@@ -64,7 +64,7 @@ Outcome run_anytime(const EngineInput& in, Outcome first) {
     config.weight = w;
     config.reopen = true;
     config.cost_bound = best.cost;
-    config.preferred_operators = in.options.preferred_operators;
+    config.preferred_operators = in.settings.flag_or("preferred-operators", true);
     LamaSearch search(in.task, in.generator, in.options, in.guard, *ff, graph.size() > 0 ? &count : nullptr, config);
     go_on = improve(search.run());
   }

@@ -17,8 +17,8 @@ Outcome agenda_first_slice(const EngineInput& in, double seconds) {
   options.limits.time_seconds = std::min(seconds, in.guard.remaining());
   LimitGuard guard(options.limits, in.options.observer, in.guard.statistics());
   const std::uint64_t expanded_before = in.guard.statistics().expanded;
-  const EngineInput slice{in.task, in.generator, options, guard, in.context};
-  Outcome outcome = run_agenda(slice);
+  const EngineInput slice{in.task, in.generator, options, guard, in.context, in.settings};
+  Outcome outcome = run_with_defaults("agenda", slice);
   outcome.engine = "agenda";
   StageStatistics stage;
   stage.engine = "agenda";
@@ -28,6 +28,11 @@ Outcome agenda_first_slice(const EngineInput& in, double seconds) {
   stage.expanded = in.guard.statistics().expanded - expanded_before;
   outcome.stages.push_back(stage);
   return outcome;
+}
+
+// A stage running the registered engine `name` with its default options.
+Stage registered_stage(const char* name, double first_slice_seconds) {
+  return {name, [name](const EngineInput& s) { return run_with_defaults(name, s); }, first_slice_seconds};
 }
 
 }  // namespace
@@ -44,11 +49,9 @@ Outcome run_auto(const EngineInput& in) {
     const bool decided = first.status == Status::solved || first.status == Status::memory_limit ||
                          (first.status == Status::unsolvable && first.complete);
     if (decided || !(in.guard.remaining() > 0)) return first;
-    stages.push_back({"agenda", [](const EngineInput& s) { return run_agenda(s); }, 2.0});
+    stages.push_back(registered_stage("agenda", 2.0));
   }
-  stages.push_back({"lama", [](const EngineInput& s) { return run_lama(s); }, 0.5});
-  stages.push_back({"bfws", [](const EngineInput& s) { return run_bfws(s); }, 0.5});
-  stages.push_back({"lazy-gbfs", [](const EngineInput& s) { return run_gbfs(s, true); }, 0.5});
+  for (const char* engine : {"lama", "bfws", "lazy-gbfs"}) stages.push_back(registered_stage(engine, 0.5));
   Outcome outcome = run_interleaved(in, stages);
   outcome.stages.insert(outcome.stages.begin(), first.stages.begin(), first.stages.end());
   for (const StageStatistics& stage : outcome.stages)

@@ -117,7 +117,9 @@ TEST(DecodePlan, BothGroundingsOfARotationAreTheSamePhysicalStep) {
 
 TEST(DecodePlan, NamesTheStepThatIsNotARotation) {
   const DecodedProblem d = decode_problem(testing::domain(Model::basic), parse(Model::basic, basic_three));
-  auto error = [&](std::vector<ActionCall> plan) {
+  auto error = [&](const std::vector<std::pair<std::string, std::vector<std::string>>>& steps) {
+    plan::Plan plan;
+    for (const auto& [action, arguments] : steps) plan.push_back(plan::PlanStep{action, arguments, {}});
     try {
       decode_plan(d, plan);
     } catch (const std::invalid_argument& e) {

@@ -14,7 +14,6 @@ namespace {
 struct Solved {
   search::SearchResult result;
   plan::Plan plan;
-  std::vector<ActionCall> calls;
 };
 
 Solved solve(const task::Task& task, const std::string& engine) {
@@ -24,16 +23,14 @@ Solved solve(const task::Task& task, const std::string& engine) {
   Solved solved{search::solve(task, options), {}, {}};
   for (task::OperatorId op : solved.result.plan) {
     const task::OperatorView view = task.op(op);
-    std::vector<std::string> args(view.arguments.begin(), view.arguments.end());
-    solved.plan.push_back(plan::PlanStep{std::string(view.name), args, {}});
-    solved.calls.push_back(ActionCall{std::string(view.name), args});
+    solved.plan.push_back(plan::PlanStep{std::string(view.name), {view.arguments.begin(), view.arguments.end()}, {}});
   }
   return solved;
 }
 
 // The configuration a decoded plan ends in must be the goal (all joints are given in generated goals).
-void expect_reaches_goal(const DecodedProblem& decoded, const std::vector<ActionCall>& calls) {
-  const auto steps = decode_plan(decoded, calls);
+void expect_reaches_goal(const DecodedProblem& decoded, const plan::Plan& plan) {
+  const auto steps = decode_plan(decoded, plan);
   const std::vector<double> final_configuration =
       steps.empty() ? decoded.initial_absolute : steps.back().absolute_after;
   EXPECT_EQ(final_configuration, decoded.goal_absolute);
@@ -61,7 +58,7 @@ TEST(Optimum, MatchesBreadthFirstSearchOnSmallObjects) {
       const Solved bfs = solve(task::ground(testing::domain(model), problem), "bfs");
       ASSERT_EQ(bfs.result.status, search::Status::solved) << bfs.result.message;
       EXPECT_EQ(bfs.result.plan.size(), optimum) << to_string(model) << " " << size.joints << "x" << size.delta;
-      expect_reaches_goal(decoded, bfs.calls);
+      expect_reaches_goal(decoded, bfs.plan);
     }
   }
 }
@@ -92,7 +89,7 @@ TEST(Engines, EveryEnginesPlansAreValidOnASmallGrid) {
         ASSERT_EQ(solved.result.status, search::Status::solved) << solved.result.message;
         const plan::ValidationResult validation = plan::validate(testing::domain(model), problem, solved.plan);
         EXPECT_TRUE(validation.valid) << validation.summary();
-        expect_reaches_goal(decoded, solved.calls);
+        expect_reaches_goal(decoded, solved.plan);
         EXPECT_GE(solved.plan.size(), optimum);
         if (engine.optimal) {
           EXPECT_EQ(solved.plan.size(), optimum);
@@ -118,7 +115,7 @@ TEST(Agenda, PlansReachTheClosedFormOptimum) {
       const Solved solved = solve(task::ground(testing::domain(Model::conditional), problem), "agenda");
       ASSERT_EQ(solved.result.status, search::Status::solved) << solved.result.message;
       EXPECT_TRUE(plan::validate(testing::domain(Model::conditional), problem, solved.plan).valid);
-      expect_reaches_goal(decoded, solved.calls);
+      expect_reaches_goal(decoded, solved.plan);
       EXPECT_EQ(solved.result.plan.size(), optimal_plan_length(decoded.initial_absolute, decoded.goal_absolute, 30))
           << "seed " << seed;
     }

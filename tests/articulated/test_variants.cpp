@@ -74,7 +74,7 @@ void check_every_applicable_action(const Instance& instance) {
   std::set<std::tuple<std::size_t, Side, int>> rotations;
   for (task::OperatorId op : applicable) {
     const task::OperatorView view = task.op(op);
-    const ActionCall call{std::string(view.name), {view.arguments.begin(), view.arguments.end()}};
+    const plan::PlanStep call{std::string(view.name), {view.arguments.begin(), view.arguments.end()}, {}};
     const std::string label = task.operator_label(op);
     const SidedRotation rotation = variant_rotation(instance.variant, instance.spec, call);
     EXPECT_TRUE(rotations.insert({rotation.joint, rotation.side, rotation.direction}).second) << "twice: " << label;
@@ -85,7 +85,7 @@ void check_every_applicable_action(const Instance& instance) {
               expected)
         << "successor generator, " << label;
     executor.reset();
-    const auto outcome = executor.apply(plan::PlanStep{call.name, call.arguments, {}});
+    const auto outcome = executor.apply(call);
     ASSERT_TRUE(outcome.applied()) << label << ": " << outcome.reason;
     EXPECT_EQ(decode_variant_state(instance.variant, instance.spec, executor.state().atoms), expected)
         << "validator, " << label;
@@ -129,10 +129,10 @@ TEST_P(VariantTest, RandomWalksStayFaithful) {
       ASSERT_FALSE(applicable.empty());
       const task::OperatorId op = applicable[random.below(applicable.size())];
       const task::OperatorView view = task.op(op);
-      const ActionCall call{std::string(view.name), {view.arguments.begin(), view.arguments.end()}};
+      const plan::PlanStep call{std::string(view.name), {view.arguments.begin(), view.arguments.end()}, {}};
       configuration = apply_rotation(configuration, variant_rotation(GetParam(), instance.spec, call));
       state = space.successor(state, op);
-      ASSERT_TRUE(executor.apply(plan::PlanStep{call.name, call.arguments, {}}).applied());
+      ASSERT_TRUE(executor.apply(call).applied());
       ASSERT_EQ(decode_variant_state(GetParam(), instance.spec, fact_names(task, space.true_facts(state))),
                 configuration)
           << "step " << step;
@@ -186,8 +186,8 @@ TEST_P(VariantTest, EveryEnginesPlansAreValidAndBreadthFirstIsOptimal) {
       std::vector<double> configuration = degrees_of(instance, instance.spec.initial_steps);
       for (task::OperatorId op : result.plan) {
         const task::OperatorView view = task.op(op);
-        const ActionCall call{std::string(view.name), {view.arguments.begin(), view.arguments.end()}};
-        plan.push_back(plan::PlanStep{call.name, call.arguments, {}});
+        const plan::PlanStep call{std::string(view.name), {view.arguments.begin(), view.arguments.end()}, {}};
+        plan.push_back(call);
         configuration = apply_rotation(configuration, variant_rotation(GetParam(), instance.spec, call));
       }
       const plan::ValidationResult validation = plan::validate(domain(GetParam()), instance.problem, plan);

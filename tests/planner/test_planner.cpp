@@ -52,6 +52,32 @@ TEST(Planner, BadInputIsAnOutcomeNotAnException) {
   EXPECT_EQ(exit_code(missing.solve().code), 2);
 }
 
+TEST(Planner, EngineOptionsAreCheckedBeforeGrounding) {
+  Planner planner = Planner::from_files(bundled("conditional-domain.pddl"), bundled("conditional-3joints-90.pddl"));
+  search::SearchOptions options;
+  options.engine = "bfs";
+  options.engine_options = {{"width", 2}};
+  Outcome outcome = planner.solve(options);
+  EXPECT_EQ(outcome.code, Code::bad_input);
+  EXPECT_NE(outcome.message.find("engine 'bfs' has no option 'width'"), std::string::npos) << outcome.message;
+  EXPECT_FALSE(planner.grounded());
+  options.engine = "siw";
+  options.engine_options = {{"width", 7}};
+  EXPECT_EQ(planner.solve_from(std::vector<pddl::Atom>{}, options).code, Code::bad_input);
+  options.engine = "warp";
+  options.engine_options.clear();
+  EXPECT_EQ(planner.solve(options).code, Code::bad_input);
+  EXPECT_FALSE(planner.grounded());
+  // The values reach the engine: SIW(1) cannot serialise these goals, SIW(2) can.
+  options.engine = "siw";
+  options.engine_options = {{"width", 1}};
+  EXPECT_EQ(planner.solve(options).code, Code::not_found);
+  options.engine_options = {{"width", 2}};
+  outcome = planner.solve(options);
+  ASSERT_TRUE(outcome.solved()) << outcome.message;
+  EXPECT_TRUE(planner.validate(outcome.plan).valid);
+}
+
 TEST(Planner, BudgetCountsParsingAndGrounding) {
   std::vector<int> initial(50, 0), goal(50);
   for (std::size_t i = 0; i < goal.size(); ++i) goal[i] = static_cast<int>((i * 7 + i / 3) % 4);

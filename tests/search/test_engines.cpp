@@ -117,14 +117,14 @@ TEST(Engines, AStarIsCostOptimalAndBfsLengthOptimal) {
   SearchOptions options;
   for (const char* h : {"lmcut", "max"}) {
     options.engine = "astar";
-    options.heuristic = h;
+    options.engine_options = {{"heuristic", h}};
     const SearchResult result = solve(t, options);
     ASSERT_EQ(result.status, Status::solved);
     EXPECT_EQ(result.cost, 5) << h;
     EXPECT_EQ(result.plan.size(), 2U);
   }
   options.engine = "bfs";
-  options.heuristic.clear();
+  options.engine_options.clear();
   const SearchResult shortest = solve(t, options);
   ASSERT_EQ(shortest.status, Status::solved);
   EXPECT_EQ(shortest.plan.size(), 1U);
@@ -198,26 +198,43 @@ TEST(Engines, UnknownEngineOrOptionIsRefusedWithReasons) {
   EXPECT_NE(r.message.find("unknown engine 'dijkstra'"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("astar"), std::string::npos) << r.message;
   options.engine = "iw";
-  options.width = 5;
+  options.engine_options = {{"width", 5}};
   r = solve(t, options);
   EXPECT_EQ(r.status, Status::unsupported);
-  EXPECT_NE(r.message.find("width"), std::string::npos);
-  options.width = 2;
+  EXPECT_NE(r.message.find("option 'width' of engine 'iw' must be between 1 and 2 (got 5)"), std::string::npos)
+      << r.message;
   options.engine = "gbfs";
-  options.heuristic = "magic";
+  options.engine_options = {{"heuristic", "magic"}};
   r = solve(t, options);
   EXPECT_EQ(r.status, Status::unsupported);
-  EXPECT_NE(r.message.find("unknown heuristic 'magic'"), std::string::npos);
+  EXPECT_NE(r.message.find("option 'heuristic' of engine 'gbfs' takes one of ff,"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("(got 'magic')"), std::string::npos) << r.message;
 }
 
-TEST(Engines, EveryEngineDeclaresItsSupport) {
-  const std::vector<EngineInfo> all = engines();
-  ASSERT_GE(all.size(), 8U);
-  EXPECT_EQ(all.front().name, "auto");
-  for (const EngineInfo& e : all) {
-    EXPECT_FALSE(e.description.empty());
-    EXPECT_TRUE(e.conditional_effects) << e.name;
-    EXPECT_TRUE(e.axioms) << e.name;
+// What every engine declares holds: optimal engines are optimal (by cost if they declare action costs, else by
+// length), complete engines prove unsolvability, and an incomplete one's "no plan" is never called a proof.
+TEST(Engines, DeclaredSupportIsHonoured) {
+  const task::Task costly = costly_shortcut();
+  const task::Task unsolvable = unsolvable_task();
+  for (const EngineInfo& engine : engines()) {
+    SCOPED_TRACE(engine.name);
+    SearchOptions options;
+    options.engine = engine.name;
+    options.decompose = false;
+    const SearchResult cheap = solve(costly, options);
+    ASSERT_EQ(cheap.status, Status::solved) << cheap.message;
+    if (engine.optimal && engine.action_costs) {
+      EXPECT_EQ(cheap.cost, 5);
+    }
+    if (engine.optimal && !engine.action_costs) {
+      EXPECT_EQ(cheap.plan.size(), 1U);
+    }
+    const SearchResult none = solve(unsolvable, options);
+    if (engine.complete) {
+      EXPECT_EQ(none.status, Status::unsolvable) << none.message;
+    } else {
+      EXPECT_TRUE(none.status == Status::not_found || none.status == Status::unsolvable) << to_string(none.status);
+    }
   }
 }
 

@@ -45,6 +45,7 @@ struct Fixture {
   detail::SuccessorGenerator generator{compiled};
   detail::SearchContext context{compiled, generator};
   SearchOptions options;
+  detail::EngineSettings settings;
   Statistics statistics;
 };
 
@@ -52,7 +53,7 @@ TEST(Interleaving, AStageThatWouldRunForeverDoesNotDelayTheNext) {
   Fixture f;
   f.options.limits.time_seconds = 1000;  // stage 1 alone would take all of it
   detail::LimitGuard guard(f.options.limits, nullptr, f.statistics);
-  const detail::EngineInput in{f.compiled, f.generator, f.options, guard, f.context};
+  const detail::EngineInput in{f.compiled, f.generator, f.options, guard, f.context, f.settings};
   std::uint64_t endless_checks = 0;
   const std::vector<detail::Stage> stages{
       {"endless", [&](const detail::EngineInput& s) { return endless(s, endless_checks); }, 0.02},
@@ -75,7 +76,7 @@ TEST(Interleaving, SlowStageKeepsItsStateAcrossTurns) {
   Fixture f;
   f.options.limits.time_seconds = 1000;
   detail::LimitGuard guard(f.options.limits, nullptr, f.statistics);
-  const detail::EngineInput in{f.compiled, f.generator, f.options, guard, f.context};
+  const detail::EngineInput in{f.compiled, f.generator, f.options, guard, f.context, f.settings};
   std::uint64_t endless_checks = 0;
   std::uint64_t worked = 0;
   const std::vector<detail::Stage> stages{
@@ -104,7 +105,7 @@ TEST(Interleaving, TimeLimitEndsEveryStage) {
   Fixture f;
   f.options.limits.time_seconds = 0.05;
   detail::LimitGuard guard(f.options.limits, nullptr, f.statistics);
-  const detail::EngineInput in{f.compiled, f.generator, f.options, guard, f.context};
+  const detail::EngineInput in{f.compiled, f.generator, f.options, guard, f.context, f.settings};
   std::uint64_t a = 0, b = 0;
   const std::vector<detail::Stage> stages{{"a", [&](const detail::EngineInput& s) { return endless(s, a); }, 0.01},
                                           {"b", [&](const detail::EngineInput& s) { return endless(s, b); }, 0.01}};

@@ -281,7 +281,7 @@ TEST(OptimalScp, OptimalCostOnRandomTasksAgainstUniformCostSearch) {
     options.decompose = false;
     const SearchResult result = solve(task, options);
     options.engine = "astar";
-    options.heuristic = "blind";
+    options.engine_options = {{"heuristic", "blind"}};
     const SearchResult reference = solve(task, options);
     SCOPED_TRACE("seed " + std::to_string(seed));
     ASSERT_EQ(result.status, reference.status) << result.message;

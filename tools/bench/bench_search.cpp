@@ -1,9 +1,11 @@
 // Search benchmark: the paper's grid on the conditional articulated model (and larger objects), the basic
 // model up to 1000 joints, and IPC domains; prints markdown tables (see docs/benchmarks.md, "## Search").
 //
-//   bench_search articulated [--domains DIR] [--engine E] [--time-limit S] [--seeds N] [--sizes 5,10,15,20]
-//                            [--granularities 90,60,30] [--model conditional|basic]
-//   bench_search ipc DOMAIN_DIR... [--engine E] [--time-limit S] [--problems 5]
+//   bench_search articulated [--domains DIR] [--engine E] [--option NAME=VALUE]... [--time-limit S] [--seeds N]
+//                            [--sizes 5,10,15,20] [--granularities 90,60,30] [--model conditional|basic]
+//   bench_search ipc DOMAIN_DIR... [--engine E] [--option NAME=VALUE]... [--time-limit S] [--problems 5]
+//
+// Engines and their options are the registry's (plan-solve engines); a bad one stops the run before it starts.
 //
 // Every plan is checked with the lifted validator (plan module) before it is counted.
 
@@ -13,6 +15,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -37,11 +40,25 @@ struct Run {
   std::string engine;
 };
 
-// Grounding and search under the planner's budget (its clock starts when it is made).
-Run solve(Planner planner, const std::string& engine) {
-  Run run;
+// The engine and its options (NAME=VALUE texts), checked against the registry.
+search::SearchOptions search_options(const std::string& engine, const std::vector<std::string>& assignments) {
   search::SearchOptions options;
   options.engine = engine;
+  for (const std::string& assignment : assignments) {
+    const std::size_t equals = assignment.find('=');
+    if (equals == std::string::npos) throw std::runtime_error("--option takes NAME=VALUE (got '" + assignment + "')");
+    const std::string problem = search::set_option_from_text(engine, assignment.substr(0, equals),
+                                                             assignment.substr(equals + 1), options.engine_options);
+    if (!problem.empty()) throw std::runtime_error(problem);
+  }
+  if (const std::string problem = search::check_engine_options(engine, options.engine_options); !problem.empty())
+    throw std::runtime_error(problem);
+  return options;
+}
+
+// Grounding and search under the planner's budget (its clock starts when it is made).
+Run solve(Planner planner, const search::SearchOptions& options) {
+  Run run;
   const Outcome outcome = planner.solve(options);
   run.status = outcome.status.value_or(search::Status::unsupported);
   if (outcome.code == Code::time_limit) run.status = search::Status::time_limit;
@@ -64,6 +81,7 @@ std::vector<int> parse_list(const std::string& text) {
 
 int run_articulated(const std::vector<std::string>& args) {
   std::string domains = "domains", engine = "auto", model_name = "conditional";
+  std::vector<std::string> assignments;
   double limit = 30;
   int seeds = 3;
   std::vector<int> sizes{5, 10, 15, 20}, granularities{90, 60, 30};
@@ -72,6 +90,8 @@ int run_articulated(const std::vector<std::string>& args) {
       domains = args[i + 1];
     else if (args[i] == "--engine")
       engine = args[i + 1];
+    else if (args[i] == "--option")
+      assignments.push_back(args[i + 1]);
     else if (args[i] == "--time-limit")
       limit = std::stod(args[i + 1]);
     else if (args[i] == "--seeds")
@@ -85,6 +105,7 @@ int run_articulated(const std::vector<std::string>& args) {
     else
       throw std::runtime_error("unknown option " + args[i]);
   }
+  const search::SearchOptions options = search_options(engine, assignments);
   const articulated::Model model = model_name == "basic" ? articulated::Model::basic : articulated::Model::conditional;
   const pddl::Domain domain = pddl::load_domain(domains + "/" + articulated::domain_path(model));
   const Budget budget{.time_seconds = limit, .memory_mib = 3072};
@@ -107,7 +128,7 @@ int run_articulated(const std::vector<std::string>& args) {
         for (int v : spec.goal_steps) to.push_back(v * granularity);
         const std::size_t optimal = articulated::optimal_plan_length(from, to, granularity);
         pddl::Problem problem = pddl::load_problem_string(articulated::encode_problem(model, spec), domain);
-        const Run run = solve(Planner::from_ast(domain, std::move(problem), budget), engine);
+        const Run run = solve(Planner::from_ast(domain, std::move(problem), budget), options);
         std::printf("| %s | %d | %d | %d | %s | %s | %.3f | %.3f | %llu | %zu | %zu | %s |\n", model_name.c_str(),
                     joints, granularity, seed, run.engine.c_str(), search::to_string(run.status), run.total_seconds,
                     run.search_seconds, static_cast<unsigned long long>(run.expanded), run.length, optimal,
@@ -129,12 +150,15 @@ int run_articulated(const std::vector<std::string>& args) {
 
 int ipc(const std::vector<std::string>& args) {
   std::string engine = "auto";
+  std::vector<std::string> assignments;
   double limit = 60;
   std::size_t problems = 5;
   std::vector<std::string> dirs;
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--engine" && i + 1 < args.size())
       engine = args[++i];
+    else if (args[i] == "--option" && i + 1 < args.size())
+      assignments.push_back(args[++i]);
     else if (args[i] == "--time-limit" && i + 1 < args.size())
       limit = std::stod(args[++i]);
     else if (args[i] == "--problems" && i + 1 < args.size())
@@ -143,6 +167,7 @@ int ipc(const std::vector<std::string>& args) {
       dirs.push_back(args[i]);
   }
   namespace fs = std::filesystem;
+  const search::SearchOptions options = search_options(engine, assignments);
   const Budget budget{.time_seconds = limit, .memory_mib = 3072};
   std::cout << "| domain | problem | engine | status | time (s) | expanded | length | valid |\n"
                "|---|---|---|---|---|---|---|---|\n";
@@ -171,7 +196,7 @@ int ipc(const std::vector<std::string>& args) {
       try {
         Planner planner = Planner::from_files(domain_path.string(), problem_path.string(), budget);
         if (!planner.loaded().ok()) throw std::runtime_error(planner.loaded().message);
-        run = solve(std::move(planner), engine);
+        run = solve(std::move(planner), options);
       } catch (const std::exception& e) {
         error = e.what();
         error = error.substr(0, std::min<std::size_t>(error.find('\n'), 60));

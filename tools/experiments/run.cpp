@@ -23,19 +23,16 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 bool check_plan(const pddl::Domain& domain, const pddl::Problem& problem, const articulated::DecodedProblem& decoded,
                 const task::Task& task, const std::vector<task::OperatorId>& operators, std::string& why) {
   plan::Plan steps;
-  std::vector<articulated::ActionCall> calls;
   for (task::OperatorId op : operators) {
     const task::OperatorView view = task.op(op);
-    std::vector<std::string> args(view.arguments.begin(), view.arguments.end());
-    steps.push_back(plan::PlanStep{std::string(view.name), args, {}});
-    calls.push_back(articulated::ActionCall{std::string(view.name), std::move(args)});
+    steps.push_back(plan::PlanStep{std::string(view.name), {view.arguments.begin(), view.arguments.end()}, {}});
   }
   const plan::ValidationResult validation = plan::validate(domain, problem, steps);
   if (!validation.valid) {
     why = validation.summary();
     return false;
   }
-  const auto decoded_steps = articulated::decode_plan(decoded, calls);
+  const auto decoded_steps = articulated::decode_plan(decoded, steps);
   const auto& final_configuration =
       decoded_steps.empty() ? decoded.initial_absolute : decoded_steps.back().absolute_after;
   if (final_configuration != decoded.goal_absolute) {

@@ -1,8 +1,10 @@
 // plan-solve solve: parse, ground and solve a problem; the plan in IPC format, statistics on stderr or in JSON.
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "artiplan/planner.hpp"
@@ -21,9 +23,9 @@ struct SolveOptions {
   std::string plan_file;
   bool json = false;
   bool anytime = false;
-  int width = 2;
-  std::string heuristic;
-  double weight = 1.0;
+  /// Engine options as written, (name, value) in the order given: the generated flags, then --option.
+  std::vector<std::pair<std::string, std::string>> engine_option_texts;
+  std::vector<std::string> generic_options;  ///< --option NAME=VALUE
   bool list_engines = false;
   bool quiet = false;
 };
@@ -50,8 +52,54 @@ class ProgressObserver final : public search::Observer {
   bool verbose_;
 };
 
+// The engine options as typed values, checked against the registry; an error message, or nothing.
+std::optional<std::string> read_engine_options(const SolveOptions& options, search::EngineOptions& into) {
+  std::vector<std::pair<std::string, std::string>> texts = options.engine_option_texts;
+  for (const std::string& assignment : options.generic_options) {
+    const std::size_t equals = assignment.find('=');
+    if (equals == std::string::npos || equals == 0) return "--option takes NAME=VALUE (got '" + assignment + "')";
+    texts.emplace_back(assignment.substr(0, equals), assignment.substr(equals + 1));
+  }
+  for (const auto& [name, text] : texts) {
+    if (into.contains(name)) return "option '" + name + "' given twice";
+    if (std::string problem = search::set_option_from_text(options.engine, name, text, into); !problem.empty())
+      return problem;
+  }
+  if (std::string problem = search::check_engine_options(options.engine, into); !problem.empty()) return problem;
+  return std::nullopt;
+}
+
+// One flag --NAME for every option name some engine declares, its help generated from the registry: what it
+// does, the values it takes and the engines that take it (with their defaults).
+void add_engine_option_flags(CLI::App& app, const std::shared_ptr<SolveOptions>& options) {
+  std::vector<std::string> names;
+  for (const search::EngineInfo& e : search::engines())
+    for (const search::OptionInfo& o : e.options)
+      if (std::find(names.begin(), names.end(), o.name) == names.end()) names.push_back(o.name);
+  for (const std::string& name : names) {
+    std::string help, values, takers;
+    for (const search::EngineInfo& e : search::engines()) {
+      const search::OptionInfo* o = e.option(name);
+      if (o == nullptr) continue;
+      if (help.empty()) {
+        help = o->help;
+        values = option_values_text(*o);
+      }
+      takers += (takers.empty() ? "" : ", ") + e.name + " (default " + search::to_string(o->default_value) + ")";
+    }
+    app.add_option_function<std::string>(
+           "--" + name,
+           [options, name](const std::string& text) { options->engine_option_texts.emplace_back(name, text); },
+           help + "; " + values + "; engines: " + takers)
+        ->type_name("VALUE");
+  }
+}
+
 int run_solve(const SolveOptions& options) {
   if (options.list_engines) return print_engines(false);
+  search::EngineOptions engine_options;
+  if (const auto problem = read_engine_options(options, engine_options))
+    return bad_input(options, "plan-solve solve: error: " + *problem);
   if (options.domain.empty() || options.problem.empty())
     return bad_input(options, "plan-solve solve: error: DOMAIN and PROBLEM are required (or --list-engines)");
   Budget budget;
@@ -64,9 +112,7 @@ int run_solve(const SolveOptions& options) {
   ProgressObserver observer(!options.json && !options.quiet);
   search::SearchOptions search_options;
   search_options.engine = options.engine;
-  search_options.width = options.width;
-  search_options.heuristic = options.heuristic;
-  search_options.weight = options.weight;
+  search_options.engine_options = std::move(engine_options);
   search_options.anytime = options.anytime;
   search_options.observer = &observer;
   const Outcome outcome = planner.solve(search_options);
@@ -142,17 +188,19 @@ Command solve_command() {
             auto options = std::make_shared<SolveOptions>();
             app.add_option("domain", options->domain, "PDDL domain file");
             app.add_option("problem", options->problem, "PDDL problem file");
-            app.add_option("--engine", options->engine, "search engine (see --list-engines)");
+            app.add_option("--engine", options->engine, "search engine (see plan-solve engines)");
             app.add_option("--time-limit", options->time_limit, "time limit in seconds (parsing included)")
                 ->check(CLI::PositiveNumber);
             app.add_option("--memory-limit", options->memory_limit_mib, "memory limit of the search in MiB")
                 ->check(CLI::PositiveNumber);
             app.add_option("--plan-file", options->plan_file, "write the plan to FILE instead of stdout");
             app.add_flag("--json", options->json, "print status, plan and statistics as one JSON document");
-            app.add_flag("--anytime", options->anytime, "keep improving the plan's cost until the time limit");
-            app.add_option("--width", options->width, "k of IW(k) / SIW(k): 1 or 2");
-            app.add_option("--heuristic", options->heuristic, "ff, add, max, lmcut, goalcount, blind, scp");
-            app.add_option("--weight", options->weight, "weight of weighted A* (at least 1)");
+            app.add_flag("--anytime", options->anytime,
+                         "any engine: keep improving the plan's cost until the time limit");
+            add_engine_option_flags(app, options);
+            app.add_option("--option", options->generic_options,
+                           "an option of the engine as NAME=VALUE (repeatable); 'plan-solve engines' lists them")
+                ->type_name("NAME=VALUE");
             app.add_flag("--list-engines", options->list_engines, "list the engines and exit");
             app.add_flag("--quiet", options->quiet, "print statistics only when no plan was found");
             return [options]() -> int { return run_solve(*options); };

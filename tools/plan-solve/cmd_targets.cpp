@@ -110,10 +110,8 @@ Inputs read_inputs(const TargetsOptions& options) {
   pddl::Diagnostics diagnostics;
   const std::optional<plan::Plan> plan = plan::parse_plan_file(options.plan, diagnostics);
   if (!plan) throw BadInput{diagnostics.format()};
-  std::vector<articulated::ActionCall> calls;
-  for (const plan::PlanStep& step : *plan) calls.push_back({step.action, step.arguments});
   try {
-    inputs.steps = articulated::decode_plan(inputs.problem, calls);
+    inputs.steps = articulated::decode_plan(inputs.problem, *plan);
   } catch (const std::invalid_argument& e) {
     throw BadInput{options.plan + ": " + e.what()};
   }

@@ -89,10 +89,8 @@ CaseOutcome run(const Case& c, const pddl::Domain& domain, const std::vector<rob
   }
   outcome.solved = true;
   outcome.length = result.plan.size();
-  std::vector<articulated::ActionCall> calls;
-  for (const plan::PlanStep& step : result.plan) calls.push_back({step.action, step.arguments});
   const articulated::DecodedProblem decoded = codec.decoded(c.initial, c.goal);
-  const std::vector<articulated::DecodedStep> steps = articulated::decode_plan(decoded, calls);
+  const std::vector<articulated::DecodedStep> steps = articulated::decode_plan(decoded, result.plan);
   const auto motion_started = Clock::now();
   const robot::MotionResult motions =
       robot::plan_motions(arms, c.scene, geometry, c.object, decoded.initial_absolute, steps);

@@ -7,6 +7,7 @@
 #include "artiplan/articulated/encoding.hpp"
 #include "artiplan/articulated/object.hpp"
 #include "artiplan/pddl/ast.hpp"
+#include "artiplan/plan/plan_file.hpp"
 
 namespace artiplan::articulated {
 
@@ -27,20 +28,14 @@ struct DecodedProblem {
 /// Recognises an articulated-object problem of either model; throws std::invalid_argument saying why not.
 DecodedProblem decode_problem(const pddl::Domain& domain, const pddl::Problem& problem);
 
-/// One plan step as written in a plan file: `(name arg1 arg2 ...)`.
-struct ActionCall {
-  std::string name;
-  std::vector<std::string> arguments;
-};
-
 struct DecodedStep {
-  ActionCall action;
+  plan::PlanStep action;                ///< the step as the plan wrote it
   Rotation rotation;                    ///< the physical rotation the step performs
   std::vector<double> absolute_after;   ///< orientations of l1..ln after the step
 };
 
 /// The physical rotations of a plan; throws std::invalid_argument naming the step that is not a rotation.
-std::vector<DecodedStep> decode_plan(const DecodedProblem& problem, const std::vector<ActionCall>& plan);
+std::vector<DecodedStep> decode_plan(const DecodedProblem& problem, const plan::Plan& plan);
 
 /// The minimum number of δ-rotations between two configurations: per joint, the shorter way round on the
 /// relative angle.

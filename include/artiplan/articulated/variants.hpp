@@ -53,7 +53,7 @@ std::vector<double> apply_rotation(const std::vector<double>& absolute, const Si
 /// In the authors' encoding, rotating the downstream link l_d about j_d is the downstream rotation of j_d.
 /// Rotating the upstream link l_{d-1} about j_d steps j_d together with j_1..j_{d-1}, i.e. turns l1..l_d: the
 /// upstream rotation of j_{d+1} (for d = n, of the free end: the whole object turns).
-SidedRotation variant_rotation(Variant variant, const ProblemSpec& spec, const ActionCall& call);
+SidedRotation variant_rotation(Variant variant, const ProblemSpec& spec, const plan::PlanStep& call);
 
 /// The absolute orientations (degrees) a planner state of the variant describes, from its atoms as printed
 /// (case-insensitive; other atoms ignored). Throws std::invalid_argument when a joint has no angle, or two.

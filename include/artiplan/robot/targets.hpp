@@ -72,7 +72,7 @@ struct RotateTarget {
 
 struct StepTargets {
   std::size_t index = 0;  ///< 1-based step of the plan
-  articulated::ActionCall action;
+  plan::PlanStep action;
   articulated::Rotation rotation;
   HoldTarget holding;
   RotateTarget rotating;
@@ -99,7 +99,7 @@ struct ArmFailure {
 
 struct InfeasibleStep {
   std::size_t index = 0;
-  articulated::ActionCall action;
+  plan::PlanStep action;
   articulated::Rotation rotation;
   std::vector<ArmFailure> failures;  ///< one per arm assignment tried
   /// When no assignment can work at all, why (e.g. the links too short for two grippers); else empty.

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "artiplan/search/registry.hpp"
 #include "artiplan/task/task.hpp"
 
 namespace artiplan::search {
@@ -65,15 +66,14 @@ struct Limits {
 };
 
 struct SearchOptions {
-  std::string engine = "auto";  ///< see engine_names()
+  std::string engine = "auto";  ///< one of engines() (artiplan/search/registry.hpp)
+  /// The engine's own options, by name: only those it declares (EngineInfo::options), each of its type and in
+  /// its range; the others take their defaults.
+  EngineOptions engine_options;
   Limits limits;
-  int width = 2;                 ///< k of IW(k) / SIW(k) (bound for the width engines)
-  std::string heuristic;         ///< "ff", "add", "max", "lmcut", ...; empty: the engine's default
-  double weight = 1.0;           ///< weighted A*
-  bool anytime = false;          ///< keep improving plan cost until the time limit
+  bool anytime = false;          ///< any engine: after the first plan, keep improving its cost until the time limit
   Observer* observer = nullptr;  ///< not owned; may be null
   StatePruner pruner;            ///< may be empty
-  bool preferred_operators = true;  ///< gbfs / lazy-gbfs: a second open list for the heuristic's helpful actions
   /// Split a task whose variables fall into independent parts (no operator, goal or axiom links them) and
   /// solve each part on its own, concatenating the plans (optimal parts give an optimal whole). Never done
   /// when a pruner is set, since it sees whole states.
@@ -99,8 +99,9 @@ struct SearchResult {
   std::vector<StageStatistics> stages;  ///< for portfolios: one entry per stage started, in stage order
 };
 
-/// Solves a task. Never throws for search outcomes; an unknown engine name or an engine that cannot handle the
-/// task yields Status::unsupported with a message naming what is missing and which engine can.
+/// Solves a task. Never throws for search outcomes. An unknown engine, options the engine does not take
+/// (check_engine_options) or a task using what the engine does not support yield Status::unsupported with a
+/// message naming what is wrong and, for a missing feature, which engines have it.
 SearchResult solve(const task::Task& task, const SearchOptions& options);
 
 /// A task compiled once for repeated searches (replanning): the packed layout, the compiled operators and the
@@ -125,16 +126,5 @@ class PreparedTask {
 /// solve() on a prepared task: the same engines and outcomes, without compiling the task again. The task is not
 /// split into independent parts (SearchOptions::decompose is ignored).
 SearchResult solve(PreparedTask& prepared, const SearchOptions& options);
-
-/// Names of the engines that `SearchOptions::engine` accepts, with a one-line description each.
-struct EngineInfo {
-  std::string name;
-  std::string description;
-  bool conditional_effects = false;
-  bool axioms = false;
-  bool action_costs = false;
-  bool optimal = false;
-};
-std::vector<EngineInfo> engines();
 
 }  // namespace artiplan::search

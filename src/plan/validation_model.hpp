@@ -97,7 +97,9 @@ struct PredicateInfo {
   std::uint32_t stratum = 0;
 };
 
-struct CompiledTask {
+/// The validator's own model of the lifted task (the search side's compiled task is another thing: grounded and
+/// packed, in src/search/compiled_task.hpp).
+struct ValidationModel {
   std::optional<ObjectUniverse> objects;
   std::vector<PredicateInfo> predicates;
   std::unordered_map<std::string, std::uint32_t> predicate_ids;
@@ -125,6 +127,7 @@ struct CompileError {
 };
 
 /// Compiles the lifted task; returns false with `error` filled when it cannot be evaluated.
-bool compile_task(const pddl::Domain& domain, const pddl::Problem& problem, CompiledTask& task, CompileError& error);
+bool compile_validation_model(const pddl::Domain& domain, const pddl::Problem& problem, ValidationModel& task,
+                              CompileError& error);
 
 }  // namespace artiplan::plan::detail

@@ -1,10 +1,11 @@
-// Compiling the lifted AST into CompiledTask: names to ids, variables to slots, quantifier conjuncts
+// Compiling the lifted AST into the ValidationModel: names to ids, variables to slots, quantifier conjuncts
 // ordered by the first point at which they can be checked.
+
+#include "plan/validation_model.hpp"
 
 #include <algorithm>
 #include <utility>
 
-#include "plan/compiled_task.hpp"
 #include "plan/stratification.hpp"
 
 namespace artiplan::plan::detail {
@@ -13,7 +14,7 @@ namespace {
 
 class Compiler {
  public:
-  Compiler(const pddl::Domain& domain, const pddl::Problem& problem, CompiledTask& task)
+  Compiler(const pddl::Domain& domain, const pddl::Problem& problem, ValidationModel& task)
       : domain_(domain), problem_(problem), task_(task) {}
 
   bool run(CompileError& error);
@@ -56,7 +57,7 @@ class Compiler {
 
   const pddl::Domain& domain_;
   const pddl::Problem& problem_;
-  CompiledTask& task_;
+  ValidationModel& task_;
   CompileError error_;
   std::string context_;
   std::vector<std::pair<std::string, Slot>> scope_;
@@ -408,7 +409,8 @@ void Compiler::compile_init() {
 
 }  // namespace
 
-bool compile_task(const pddl::Domain& domain, const pddl::Problem& problem, CompiledTask& task, CompileError& error) {
+bool compile_validation_model(const pddl::Domain& domain, const pddl::Problem& problem, ValidationModel& task,
+                              CompileError& error) {
   return Compiler(domain, problem, task).run(error);
 }
 
