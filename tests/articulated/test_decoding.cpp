@@ -100,9 +100,9 @@ TEST(DecodePlan, BothGroundingsOfARotationAreTheSamePhysicalStep) {
     const DecodedProblem d = decode_problem(
         testing::domain(model), parse(model, encode_problem(model, ProblemSpec{"p", 3, 90, {0, 1, 1}, {0, 0, 0}, ""})));
     // The value the model stores for j2: relative 90 (basic) or l2's orientation 90 (conditional).
-    const std::vector<DecodedStep> steps = decode_plan(d, {{"increase-angle", {"l1", "l2", "j2", "d90", "d180"}},
-                                                           {"decrease-angle", {"l2", "l1", "j2", "d180", "d90"}},
-                                                           {"DECREASE-ANGLE", {"L0", "L1", "J1", "D0", "D270"}}});
+    const std::vector<DecodedStep> steps = decode_plan(d, {{"increase-angle", {"l1", "l2", "j2", "d90", "d180"}, {}},
+                                                           {"decrease-angle", {"l2", "l1", "j2", "d180", "d90"}, {}},
+                                                           {"DECREASE-ANGLE", {"L0", "L1", "J1", "D0", "D270"}, {}}});
     ASSERT_EQ(steps.size(), 3u);
     EXPECT_EQ(steps[0].rotation.joint, 2u);
     EXPECT_EQ(steps[0].rotation.direction, 1);

@@ -89,7 +89,7 @@ void check_every_applicable_action(const Instance& instance) {
     ASSERT_TRUE(outcome.applied()) << label << ": " << outcome.reason;
     EXPECT_EQ(decode_state(instance.decoded, executor.state().atoms), expected) << "validator, " << label;
 
-    const auto decoded = decode_plan(instance.decoded, {{action, args}});
+    const auto decoded = decode_plan(instance.decoded, {{action, args, {}}});
     EXPECT_EQ(decoded.at(0).absolute_after, expected) << "decode_plan, " << label;
     EXPECT_EQ(decoded.at(0).rotation.joint, rotation.joint);
   }

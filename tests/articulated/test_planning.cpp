@@ -20,7 +20,7 @@ Solved solve(const task::Task& task, const std::string& engine) {
   search::SearchOptions options;
   options.engine = engine;
   options.limits.time_seconds = 20;  // a safety net only; these tasks take milliseconds
-  Solved solved{search::solve(task, options), {}, {}};
+  Solved solved{search::solve(task, options), {}};
   for (task::OperatorId op : solved.result.plan) {
     const task::OperatorView view = task.op(op);
     solved.plan.push_back(plan::PlanStep{std::string(view.name), {view.arguments.begin(), view.arguments.end()}, {}});

@@ -224,10 +224,11 @@ TEST(Variants, ReadingRejectsWhatIsNotARotation) {
   ProblemSpec spec;
   spec.joints = 3;
   spec.granularity_deg = 90;
-  EXPECT_THROW(variant_rotation(Variant::authors, spec, {"IncreaseAngle", {"Link_0", "Link_1", "Joint_1", "a", "b"}}),
-               std::invalid_argument);  // the ground link is fixed
-  EXPECT_THROW(variant_rotation(Variant::two_sided, spec, {"turn-ccw", {"l3", "j1"}}), std::invalid_argument);
-  EXPECT_THROW(variant_rotation(Variant::two_sided, spec, {"increase-angle", {"l1", "j1"}}), std::invalid_argument);
+  EXPECT_THROW(
+      variant_rotation(Variant::authors, spec, {"IncreaseAngle", {"Link_0", "Link_1", "Joint_1", "a", "b"}, {}}),
+      std::invalid_argument);  // the ground link is fixed
+  EXPECT_THROW(variant_rotation(Variant::two_sided, spec, {"turn-ccw", {"l3", "j1"}, {}}), std::invalid_argument);
+  EXPECT_THROW(variant_rotation(Variant::two_sided, spec, {"increase-angle", {"l1", "j1"}, {}}), std::invalid_argument);
   EXPECT_THROW(decode_variant_state(Variant::two_sided, spec, {"(angle-joint d0 j1)", "(angle-joint d90 j2)"}),
                std::invalid_argument);  // j3 has no orientation
 }

@@ -27,7 +27,7 @@ std::vector<articulated::DecodedStep> decoded(const std::vector<double>& initial
   for (const articulated::Rotation& rotation : rotations) {
     absolute = articulated::apply_rotation(absolute, rotation);
     articulated::DecodedStep step;
-    step.action.name = rotation.direction > 0 ? "increase-angle" : "decrease-angle";
+    step.action.action = rotation.direction > 0 ? "increase-angle" : "decrease-angle";
     step.rotation = rotation;
     step.absolute_after = absolute;
     steps.push_back(std::move(step));

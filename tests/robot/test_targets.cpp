@@ -55,7 +55,7 @@ struct Fixture {
     for (const articulated::Rotation& rotation : rotations) {
       absolute = articulated::apply_rotation(absolute, rotation);
       articulated::DecodedStep step;
-      step.action.name = "rotate-j" + std::to_string(rotation.joint);
+      step.action.action = "rotate-j" + std::to_string(rotation.joint);
       step.rotation = rotation;
       step.absolute_after = absolute;
       result.push_back(std::move(step));
