@@ -52,6 +52,9 @@ Outcome run_auto(const EngineInput& in) {
     stages.push_back(registered_stage("agenda", 2.0));
   }
   for (const char* engine : {"lama", "bfws", "lazy-gbfs"}) stages.push_back(registered_stage(engine, 0.5));
+  // Eager greedy search picks the best successor where the lazy searches commit to the first improving one;
+  // that matters where such a commitment leads into dead ends the heuristic does not see (pathways, citycar).
+  stages.push_back(registered_stage("gbfs", 0.5));
   Outcome outcome = run_interleaved(in, stages);
   outcome.stages.insert(outcome.stages.begin(), first.stages.begin(), first.stages.end());
   for (const StageStatistics& stage : outcome.stages)

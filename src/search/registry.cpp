@@ -56,10 +56,8 @@ EngineInfo info(std::string name, std::string description, bool action_costs, bo
 
 std::vector<EngineSpec> make_table() {
   return {
-      {info("auto",
-            "the default: a portfolio (goal agenda, LAMA, BFWS, lazy greedy hFF taking turns) tuned on the bundled "
-            "benchmarks",
-            true, false, true),
+      {info("auto", "the default: interleaved portfolio (goal agenda, LAMA, BFWS, lazy and eager greedy hFF)", true,
+            false, true),
        [](const EngineInput& in) { return run_auto(in); }},
       {info("lama",
             "LAMA's search: lazy greedy best-first alternating hFF and landmark-count queues with preferred "
