@@ -35,6 +35,10 @@ TEST(EngineOptions, EveryDeclaredOptionIsAFlagOfSolveAndListed) {
       EXPECT_NE(listing.out.find(flag), std::string::npos) << flag;
       EXPECT_FALSE(option.at("help").get<std::string>().empty());
       EXPECT_TRUE(option.contains("default") && option.contains("type"));
+      if (option.at("type") == "integer") {
+        EXPECT_TRUE(option.at("default").is_number_integer()) << flag;
+        EXPECT_TRUE(!option.contains("maximum") || option.at("maximum").is_number_integer()) << flag;
+      }
       ++options;
     }
   }

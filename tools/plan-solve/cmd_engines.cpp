@@ -22,8 +22,12 @@ nlohmann::json json_option(const search::OptionInfo& o) {
                      {"type", search::to_string(o.type)},
                      {"default", json_value(o.default_value)},
                      {"help", o.help}};
-  if (std::isfinite(o.minimum)) out["minimum"] = o.minimum;
-  if (std::isfinite(o.maximum)) out["maximum"] = o.maximum;
+  // Bounds in the option's own type: 1 and 2 for an integer, 1.0 for a real.
+  const auto bound = [&](double x) {
+    return o.type == search::OptionType::integer ? nlohmann::json(static_cast<std::int64_t>(x)) : nlohmann::json(x);
+  };
+  if (std::isfinite(o.minimum)) out["minimum"] = bound(o.minimum);
+  if (std::isfinite(o.maximum)) out["maximum"] = bound(o.maximum);
   if (!o.choices.empty()) out["choices"] = o.choices;
   return out;
 }
