@@ -4,6 +4,7 @@
 #include <cmath>
 #include <opencv2/calib3d.hpp>
 
+#include "artiplan/perception/corner_refinement.hpp"
 #include "artiplan/perception/errors.hpp"
 #include "artiplan/perception/tag_pose.hpp"
 
@@ -120,6 +121,7 @@ PoseCalibration calibrate_pose(const std::vector<cv::Mat>& images, const CameraD
                                 std::to_string(images[i].rows) + " pixels but the camera describes " +
                                 std::to_string(camera.width) + "x" + std::to_string(camera.height));
     frames.push_back(detector.detect(images[i]));
+    refine_tag_corners(images[i], tag_family, camera, frames.back());
   }
   PoseCalibration result;
   result.frame = estimate_table_frame(frames, references, plane_tags, camera, options);

@@ -31,7 +31,10 @@ Perception perceive_frames(const std::vector<cv::Mat>& images, const articulated
   for (const cv::Mat& image : images) check_image(image, camera);
   const TagDetector detector(object.tag_family, options.detector);
   std::vector<std::vector<TagDetection>> frames;
-  for (const cv::Mat& image : images) frames.push_back(detector.detect(image));
+  for (const cv::Mat& image : images) {
+    frames.push_back(detector.detect(image));
+    if (options.refine_corners) refine_tag_corners(image, object.tag_family, camera, frames.back());
+  }
   return read_frames(frames, object, camera, options);
 }
 

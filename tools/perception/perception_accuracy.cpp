@@ -41,6 +41,7 @@ struct Settings {
   double max_k1 = 0.3;
   double slop_deg = 1.0;  // how far a real link sits from its grid angle
   double reference_size = 0.05;
+  bool refine_corners = true;
   std::uint64_t seed = 2017;
   int trials = 20000;
   std::string out;
@@ -218,6 +219,7 @@ PerceptionOptions reading_options(const Settings& settings) {
   PerceptionOptions options;
   options.granularity_deg = settings.granularity;
   options.unknown_tag_is_error = true;
+  options.refine_corners = settings.refine_corners;
   return options;
 }
 
@@ -479,6 +481,8 @@ int main(int argc, char** argv) {
   app.add_option("--max-k1", settings.max_k1, "largest |k1| of the distorted scenes")->check(CLI::Range(0.0, 0.5));
   app.add_option("--reference-size", settings.reference_size, "edge of the reference tag's black square, metres")
       ->check(CLI::Range(0.02, 0.2));
+  bool detector_corners = false;
+  app.add_flag("--no-refinement", detector_corners, "keep the detector's corners (no pattern fit)");
   app.add_option("--slop", settings.slop_deg, "links lie within +-this of their grid angle, degrees");
   app.add_option("--seed", settings.seed, "seed of scenes and noise");
   app.add_option("--trials", settings.trials, "trials per cell of the noise study (0: skip it)");
@@ -486,6 +490,7 @@ int main(int argc, char** argv) {
   app.add_option("--camera", settings.camera_path, "camera description (its intrinsics are used)");
   app.add_option("--out", settings.out, "directory for the tables, the SVG plot and example scenes");
   CLI11_PARSE(app, argc, argv);
+  settings.refine_corners = !detector_corners;
   try {
     if (!settings.out.empty()) std::filesystem::create_directories(settings.out);
     const auto object = articulated::load_object_description(settings.object_path);

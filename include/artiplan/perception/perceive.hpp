@@ -11,6 +11,7 @@
 #include "artiplan/articulated/object.hpp"
 #include "artiplan/articulated/object_file.hpp"
 #include "artiplan/perception/camera.hpp"
+#include "artiplan/perception/corner_refinement.hpp"
 #include "artiplan/perception/errors.hpp"
 #include "artiplan/perception/table_frame.hpp"
 #include "artiplan/perception/tag_detector.hpp"
@@ -40,6 +41,8 @@ struct PerceptionOptions {
   double max_frame_spread_deg = 2.0;
   double max_frame_spread_m = 0.01;
   DetectorOptions detector;
+  /// Refine each detected tag's corners by fitting its whole pattern to the image (corner_refinement.hpp).
+  bool refine_corners = true;
 
   [[nodiscard]] double tolerance_deg() const;
 };
