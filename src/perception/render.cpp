@@ -225,6 +225,7 @@ cv::Mat render_scene(const Scene& scene, const CameraDescription& camera, const 
               weight * (std::isnan(rays[k].x) ? options.floor_grey
                                               : shader.shade(origin, to_table * cv::Vec3d(rays[k].x, rays[k].y, 1.0)));
   }
+  if (options.contrast != 1.0) radiance = 128.0 + options.contrast * (radiance - 128.0);
   radiance *= options.brightness;
   if (options.blur_sigma_px > 0) cv::GaussianBlur(radiance, radiance, cv::Size(0, 0), options.blur_sigma_px);
   if (options.noise_sigma > 0) {

@@ -6,6 +6,7 @@
 #include <opencv2/calib3d.hpp>
 
 #include "artiplan/perception/corner_refinement.hpp"
+#include "artiplan/perception/perceive.hpp"
 #include "artiplan/perception/render.hpp"
 #include "artiplan/perception/tag_pose.hpp"
 #include "fixtures.hpp"
@@ -96,6 +97,37 @@ TEST(Refinement, DoesNotTrustAFitThatWandersFromTheDetection) {
   EXPECT_FALSE(fits[0].refined);
   EXPECT_GT(fits[0].shift_px, 1.5);
   EXPECT_EQ(found[0].corners[0], moved[0].corners[0]);
+}
+
+// The case: the table frame's heading from one 5 cm reference tag about 1 m away. Its heading error adds to
+// every link's, so both tags' in-plane angles must be good to well under 0.1 deg.
+TEST(Refinement, ReadsLinksWithinATenthOfADegreeFromOneSmallReferenceTag) {
+  auto object = articulated::load_object_description(testing::data_path("seven_links.json"));
+  object.reference_tag_id = 0;
+  object.object.base = {-0.3, 0.12, 0};
+  const std::vector<double> shape{0.4, -0.7, 270.6, 269.2, 0.8, 90.3, 89.5};
+  CameraDescription camera = load_camera_description(testing::data_path("camera_tilted.json"));
+  camera.pose = look_at({0.1, -0.5, 0.88}, {-0.05, 0.0, 0});
+  RenderOptions render = testing::quick_render(4, 21);
+  render.blur_sigma_px = 0.7;
+  render.contrast = 0.8;
+  const cv::Mat image = render_scene(make_scene(object, shape), camera, render);
+  camera.pose_from_reference_tag = true;
+  PerceptionOptions options;
+  options.granularity_deg = 30;
+  auto errors = [&](bool refine) {
+    options.refine_corners = refine;
+    const Perception p = perceive(image, object, camera, options);
+    std::vector<double> e;
+    for (std::size_t i = 0; i < shape.size(); ++i)
+      e.push_back(std::abs(std::remainder(p.links[i].absolute_deg - shape[i], 360.0)));
+    std::sort(e.begin(), e.end());
+    return e;
+  };
+  const std::vector<double> refined = errors(true), detected = errors(false);
+  EXPECT_LT(refined[3], 0.1) << "median; the detector's corners give " << detected[3];
+  EXPECT_LT(refined.back(), 0.3);
+  EXPECT_LT(refined[3], detected[3]);
 }
 
 }  // namespace

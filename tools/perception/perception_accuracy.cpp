@@ -179,6 +179,7 @@ SampledScene sample_scene(const articulated::ObjectDescription& prototype, const
     s.render.noise_sigma = between(1, 6);
     s.render.blur_sigma_px = between(0.3, 1.0);
     s.render.brightness = between(0.6, 1.3);
+    s.render.contrast = between(0.5, 1.0);
     s.render.seed = rng();
     return s;
   }
@@ -196,6 +197,7 @@ struct AccuracyRow {
   Condition condition;
   int scenes = 0, correct = 0, refused = 0, wrong = 0;
   int defective = 0, defective_refused = 0;
+  std::vector<std::string> defect_outcomes;  // per defect: the error kinds it was refused with
   std::vector<double> errors;
 };
 
@@ -277,11 +279,17 @@ std::optional<std::pair<Scene, RenderOptions>> defective(const SampledScene& s, 
       if (!place_stray(stray)) return std::nullopt;
       break;
     }
-    case 3: {
-      std::vector<double> halfway = s.absolute;
-      halfway[3] = (s.steps[3] + 0.5) * s.granularity;  // exactly between two grid values
-      scene = make_scene(s.object, halfway, s.camera.reference_tag_size_m);
-      if (!acceptable(scene, s.camera, paper, reference_paper)) return std::nullopt;
+    case 3: {  // one link exactly between two grid values: the first link (from l4 on) where that scene is drawable
+      const std::size_t n = s.absolute.size();
+      bool drawn = false;
+      for (std::size_t k = 0; k < n && !drawn; ++k) {
+        const std::size_t link = (3 + k) % n;
+        std::vector<double> halfway = s.absolute;
+        halfway[link] = (s.steps[link] + 0.5) * s.granularity;
+        scene = make_scene(s.object, halfway, s.camera.reference_tag_size_m);
+        drawn = acceptable(scene, s.camera, paper, reference_paper);
+      }
+      if (!drawn) return std::nullopt;
       break;
     }
     case 4:
@@ -297,6 +305,18 @@ std::optional<std::pair<Scene, RenderOptions>> defective(const SampledScene& s, 
       break;
   }
   return std::pair{scene, render};
+}
+
+// The distinct error kinds of a refusal, in the order found.
+std::string refusal_kinds(const PerceptionError& e) {
+  std::vector<std::string> kinds;
+  for (const Issue& issue : e.issues())
+    if (issue.severity == Severity::error &&
+        std::find(kinds.begin(), kinds.end(), to_string(issue.kind)) == kinds.end())
+      kinds.emplace_back(to_string(issue.kind));
+  std::string text;
+  for (const std::string& kind : kinds) text += (text.empty() ? "" : ", ") + kind;
+  return text;
 }
 
 std::vector<AccuracyRow> run_accuracy(const Settings& settings, const articulated::ObjectDescription& object,
@@ -333,11 +353,14 @@ std::vector<AccuracyRow> run_accuracy(const Settings& settings, const articulate
         for (AccuracyRow& row : rows) {
           if (row.condition.distortion != distortion) continue;
           ++row.defective;
+          row.defect_outcomes.resize(std::size(kDefects), "not drawn");
           try {
             (void)perceive(image, s.object, camera_for(s, row.condition), reading_options(settings));
             std::cerr << "defective scene (" << kDefects[k] << ") was NOT refused\n";
+            row.defect_outcomes[static_cast<std::size_t>(k)] = "**read, not refused**";
           } catch (const PerceptionError& e) {
             ++row.defective_refused;
+            row.defect_outcomes[static_cast<std::size_t>(k)] = refusal_kinds(e);
           }
         }
       }
@@ -352,7 +375,8 @@ std::string accuracy_table(const std::vector<AccuracyRow>& rows, const Settings&
       << settings.reference_size * 100 << " cm reference tag, granularity " << settings.granularity
       << " deg, links within +-" << settings.slop_deg << " deg of their grid angle; camera " << settings.min_distance
       << "-" << settings.max_distance << " m from the scene, tilt uniform in [0, " << settings.max_tilt
-      << "] deg, brightness 0.6-1.3, blur sigma 0.3-1.0 px, noise sigma 1-6 grey levels; distortion k1 uniform in "
+      << "] deg, brightness 0.6-1.3, contrast 0.5-1.0, blur sigma 0.3-1.0 px, noise sigma 1-6 grey levels; distortion "
+         "k1 uniform in "
          "[-"
       << settings.max_k1 << ", " << settings.max_k1
       << "] (k2 = -0.3 k1|k1|·U(0,1), |p1|, |p2| <= 0.001). Every scene is drawn without and with its distortion and "
@@ -366,9 +390,20 @@ std::string accuracy_table(const std::vector<AccuracyRow>& rows, const Settings&
         << "/" << r.scenes << " | " << r.refused << " | " << r.wrong << " | "
         << format("%.3f", percentile(r.errors, 0.5)) << " | " << format("%.3f", percentile(r.errors, 0.95)) << " | "
         << format("%.3f", percentile(r.errors, 1.0)) << " | " << r.defective_refused << "/" << r.defective << " |\n";
-  out << "\nDefects (one per scene, on the first scenes): ";
-  for (std::size_t d = 0; d < std::size(kDefects); ++d) out << (d ? ", " : "") << kDefects[d];
-  out << ".\n";
+  out << "\nDefective scenes (one defect each, drawn on the first scenes), and what each reading was refused "
+         "with:\n\n| defect |";
+  for (const AccuracyRow& r : rows)
+    out << " " << (r.condition.distortion ? "distorted" : "no distortion") << ", pose "
+        << (r.condition.from_reference ? "from the tags" : "given") << " |";
+  out << "\n|---|";
+  for (std::size_t i = 0; i < rows.size(); ++i) out << "---|";
+  out << "\n";
+  for (std::size_t d = 0; d < std::size(kDefects); ++d) {
+    out << "| " << kDefects[d] << " |";
+    for (const AccuracyRow& r : rows)
+      out << " " << (d < r.defect_outcomes.size() ? r.defect_outcomes[d] : "not drawn") << " |";
+    out << "\n";
+  }
   return out.str();
 }
 

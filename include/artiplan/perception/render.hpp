@@ -1,7 +1,7 @@
 #pragma once
 // Synthetic camera images of an object on the table, for tests, demos and the accuracy study: the table, the links
 // as bars, and each link's tag drawn from its AprilTag bit pattern, seen through the camera (with its lens
-// distortion, inverted exactly), then blur, brightness and sensor noise. Deterministic for a given seed.
+// distortion, inverted exactly), then contrast, brightness, blur and sensor noise. Deterministic for a given seed.
 
 #include <cstdint>
 #include <opencv2/core.hpp>
@@ -59,9 +59,11 @@ struct RenderOptions {
   double noise_sigma = 0;    ///< Gaussian sensor noise, grey levels
   double blur_sigma_px = 0;  ///< Gaussian blur (defocus), pixels
   double brightness = 1.0;   ///< gain on the whole image
-  double tilt_deg = -1;      ///< >= 0: re-pose the camera at this tilt about the point it looks at (see with_tilt)
-  std::uint64_t seed = 1;    ///< noise seed
-  int supersampling = 3;     ///< samples per pixel along each axis (anti-aliasing)
+  /// Scales every grey level's distance from mid-grey (128) before the gain: below 1 a flatter, washed-out image.
+  double contrast = 1.0;
+  double tilt_deg = -1;    ///< >= 0: re-pose the camera at this tilt about the point it looks at (see with_tilt)
+  std::uint64_t seed = 1;  ///< noise seed
+  int supersampling = 3;   ///< samples per pixel along each axis (anti-aliasing)
   double table_grey = 165, bar_grey = 105, floor_grey = 40;
   double table_half_extent_m = 1.5;  ///< the table is a square of this half size about the table origin
 };
