@@ -45,18 +45,26 @@ std::array<cv::Point2d, 4> corner_cells(const Pattern& p) {
   return {cv::Point2d{-h, h}, cv::Point2d{h, h}, cv::Point2d{h, -h}, cv::Point2d{-h, -h}};
 }
 
-// One cell's extent [u0, u1] (relative to the point) blurred by a Gaussian of sigma: its weight at the point and the
-// weight's derivatives with respect to the point's coordinate and to sigma.
-struct Profile {
-  double value = 0, d_point = 0, d_sigma = 0;
+// The cells of one row (or column) near a point, blurred by a Gaussian of sigma: each cell's weight at the point and
+// the weight's derivatives with respect to the point's coordinate and to sigma. Neighbouring cells share their
+// boundaries, so each boundary's erf and density are computed once.
+constexpr int kMaxReach = 4;  // cells either side of the point's own; sigma is kept under 0.75 cells
+
+struct Profiles {
+  double value[2 * kMaxReach + 1], d_point[2 * kMaxReach + 1], d_sigma[2 * kMaxReach + 1];
 };
 
-Profile cell_profile(double u0, double u1, double sigma) {
+void cell_profiles(double first_boundary, int cells, double sigma, Profiles& out) {
   const double scale = 1.0 / (std::sqrt(2.0) * sigma);
   const double density = std::sqrt(2.0 / kPi) / sigma;  // d/du erf(u / (sqrt(2) sigma))
-  const double g0 = density * std::exp(-0.5 * u0 * u0 / (sigma * sigma));
-  const double g1 = density * std::exp(-0.5 * u1 * u1 / (sigma * sigma));
-  return {0.5 * (std::erf(u1 * scale) - std::erf(u0 * scale)), -0.5 * (g1 - g0), 0.5 * (-u1 * g1 + u0 * g0) / sigma};
+  double u0 = first_boundary, e0 = std::erf(u0 * scale), g0 = density * std::exp(-u0 * u0 * scale * scale);
+  for (int k = 0; k < cells; ++k) {
+    const double u1 = u0 + 1, e1 = std::erf(u1 * scale), g1 = density * std::exp(-u1 * u1 * scale * scale);
+    out.value[k] = 0.5 * (e1 - e0);
+    out.d_point[k] = -0.5 * (g1 - g0);
+    out.d_sigma[k] = 0.5 * (-u1 * g1 + u0 * g0) / sigma;
+    u0 = u1, e0 = e1, g0 = g1;
+  }
 }
 
 // The blurred pattern (0 black, 1 white, white outside the tag) at tag point t, with its derivatives.
@@ -65,26 +73,22 @@ struct TemplateValue {
 };
 
 TemplateValue blurred_pattern(const Pattern& p, double tx, double ty, double sigma) {
-  constexpr int kReach = 3;  // cells either side: sigma is kept under kReach / 4 cells
+  // Cells further than 4.5 sigma from the point weigh under 1e-5: left out.
+  const int reach = std::clamp(static_cast<int>(std::ceil(4.5 * sigma)), 1, kMaxReach), cells = 2 * reach + 1;
   const double half = p.total / 2.0;
-  const int column0 = static_cast<int>(std::floor(tx + half)) - kReach;
-  const int row0 = static_cast<int>(std::floor(ty + half)) - kReach;
-  Profile across[2 * kReach + 1], down[2 * kReach + 1];
-  for (int k = 0; k <= 2 * kReach; ++k) {
-    const double x0 = column0 + k - half, y0 = row0 + k - half;
-    across[k] = cell_profile(x0 - tx, x0 + 1 - tx, sigma);
-    down[k] = cell_profile(y0 - ty, y0 + 1 - ty, sigma);
-  }
+  const int column0 = static_cast<int>(std::floor(tx + half)) - reach;
+  const int row0 = static_cast<int>(std::floor(ty + half)) - reach;
+  Profiles across, down;
+  cell_profiles(column0 - half - tx, cells, sigma, across);
+  cell_profiles(row0 - half - ty, cells, sigma, down);
   TemplateValue t;
-  for (int r = 0; r <= 2 * kReach; ++r)
-    for (int c = 0; c <= 2 * kReach; ++c) {
+  for (int r = 0; r < cells; ++r)
+    for (int c = 0; c < cells; ++c) {
       if (!p.is_black(row0 + r, column0 + c)) continue;
-      const Profile& a = across[c];
-      const Profile& d = down[r];
-      t.value -= a.value * d.value;
-      t.d_x -= a.d_point * d.value;
-      t.d_y -= a.value * d.d_point;
-      t.d_sigma -= a.d_sigma * d.value + a.value * d.d_sigma;
+      t.value -= across.value[c] * down.value[r];
+      t.d_x -= across.d_point[c] * down.value[r];
+      t.d_y -= across.value[c] * down.d_point[r];
+      t.d_sigma -= across.d_sigma[c] * down.value[r] + across.value[c] * down.d_sigma[r];
     }
   return t;
 }
