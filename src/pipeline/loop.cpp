@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <optional>
 
 #include "artiplan/articulated/codec.hpp"
 #include "artiplan/pddl/parser.hpp"
 #include "artiplan/pddl/writer.hpp"
+#include "artiplan/pipeline/arm_pruner.hpp"
 #include "artiplan/pipeline/collision.hpp"
 #include "artiplan/plan/plan_file.hpp"
 #include "artiplan/planner.hpp"
@@ -60,10 +63,10 @@ class LoopPlanner {
                         search::Status::unsupported);
       }
       binding_ = codec_.bind(planner_->task());
-      options.pruner = pruner();
+      options.pruner = pruner(perceived.configuration_steps);
       outcome = planner_->solve(options);
     } else {
-      options.pruner = pruner();
+      options.pruner = pruner(perceived.configuration_steps);
       planner_->set_budget({});
       outcome = planner_->solve_from(binding_.initial_facts(perceived.configuration_steps), options);
     }
@@ -113,19 +116,30 @@ class LoopPlanner {
 
  private:
   // The object lies on the table: configurations where it would lie on itself are not states of the world, and
-  // those that leave the workspace could be neither seen nor reached.
-  search::StatePruner pruner() const {
-    if (!config_.collision_free && !config_.workspace.bounded()) return {};
-    const articulated::ArticulatedObject object = config_.object.object;
-    const double clearance = config_.collision_free ? config_.link_clearance_m : -1;
-    const LoopConfig::Workspace workspace = config_.workspace;
-    return configuration_pruner(binding_, [object, clearance, workspace](const std::vector<double>& absolute) {
-      if (clearance >= 0 && self_colliding(object, absolute, clearance)) return false;
-      if (!workspace.bounded()) return true;
-      for (const articulated::Point2& p : articulated::chain_points(object, absolute))
-        if (!workspace.contains(p.x, p.y)) return false;
-      return true;
-    });
+  // those that leave the workspace could be neither seen nor reached. With the arms' motions planned, the search
+  // also asks the arms whether they can execute each rotation (arm_pruner).
+  search::StatePruner pruner(const std::vector<int>& initial_steps) {
+    std::function<bool(const std::vector<double>&)> lies_flat;
+    if (config_.collision_free || config_.workspace.bounded()) {
+      const articulated::ArticulatedObject object = config_.object.object;
+      const double clearance = config_.collision_free ? config_.link_clearance_m : -1;
+      const LoopConfig::Workspace workspace = config_.workspace;
+      lies_flat = [object, clearance, workspace](const std::vector<double>& absolute) {
+        if (clearance >= 0 && self_colliding(object, absolute, clearance)) return false;
+        if (!workspace.bounded()) return true;
+        for (const articulated::Point2& p : articulated::chain_points(object, absolute))
+          if (!workspace.contains(p.x, p.y)) return false;
+        return true;
+      };
+    }
+    if (config_.plan_motions && config_.ask_arms && config_.collision_geometry) {
+      if (!rotations_)
+        rotations_ = std::make_shared<robot::RotationTest>(config_.arms, config_.scene, *config_.collision_geometry,
+                                                           config_.object.object, config_.targets);
+      return arm_pruner(binding_, rotations_, config_.perception.granularity_deg, initial_steps, lies_flat);
+    }
+    if (!lies_flat) return {};
+    return configuration_pruner(binding_, lies_flat);
   }
 
   const LoopConfig& config_;
@@ -134,6 +148,7 @@ class LoopPlanner {
   pddl::Domain domain_;
   std::optional<Planner> planner_;
   articulated::Codec::Binding binding_;
+  std::shared_ptr<robot::RotationTest> rotations_;  ///< its caches serve every replan
 };
 
 }  // namespace

@@ -47,6 +47,30 @@ std::vector<std::vector<double>> waypoint_objects(const std::vector<Waypoint>& w
   return objects;
 }
 
+/// The hold pose lifted by the approach height, solved by continuation from the hold (small lifts, each seeded from
+/// the last) so that going straight down onto the link and back up keeps the arm on its branch; or why not.
+std::optional<Eigen::VectorXd> lift_hold(const Arm& arm, const Scene& scene, IkOptions ik,
+                                         const Eigen::VectorXd& hold_q, std::string& why) {
+  const Eigen::Isometry3d hold_pose = forward_kinematics(arm.chain, hold_q);
+  ik.restarts = 0;
+  ik.classify_failure = false;
+  Eigen::VectorXd q = hold_q;
+  constexpr int lifts = 5;
+  for (int k = 1; k <= lifts; ++k) {
+    Eigen::Isometry3d lifted = hold_pose;
+    lifted.translation().z() += scene.grasp.approach_height * k / lifts;
+    const IkResult solved = solve_ik(arm.chain, lifted, q, ik);
+    if (!solved.ok() || (solved.q - q).cwiseAbs().maxCoeff() > scene.grasp.max_joint_step) {
+      why = "no configuration near the hold reaches the pose " +
+            std::to_string(static_cast<int>(std::lround(scene.grasp.approach_height * k / lifts * 1000))) +
+            " mm above it";
+      return std::nullopt;
+    }
+    q = solved.q;
+  }
+  return q;
+}
+
 std::size_t index_of(const std::vector<Arm>& arms, const std::string& name) {
   return name == arms[0].name ? 0 : 1;
 }
@@ -80,31 +104,18 @@ class StepPlanner {
     const std::vector<double> before = world_.absolute_deg;
     Eigen::VectorXd above_hold;
     if (targets.holding.holds) {
-      // Straight down onto the link and back up: the hold pose lifted by the approach height, solved by
-      // continuation from the hold (small lifts, each seeded from the last) so the arm stays on its branch.
-      const Eigen::Isometry3d hold_pose = forward_kinematics(arms_[holder].chain, targets.holding.q);
-      IkOptions ik = options_.targets.ik;
-      ik.restarts = 0;
-      ik.classify_failure = false;
-      Eigen::VectorXd q = targets.holding.q;
-      constexpr int lifts = 5;
-      for (int k = 1; k <= lifts; ++k) {
-        Eigen::Isometry3d lifted = hold_pose;
-        lifted.translation().z() += scene_.grasp.approach_height * k / lifts;
-        const IkResult solved = solve_ik(arms_[holder].chain, lifted, q, ik);
-        if (!solved.ok() || (solved.q - q).cwiseAbs().maxCoeff() > scene_.grasp.max_joint_step) {
-          fail(s, arms_[holder].name, "hold-approach",
-               "no configuration near the hold reaches the pose " +
-                   std::to_string(static_cast<int>(std::lround(scene_.grasp.approach_height * k / lifts * 1000))) +
-                   " mm above it");
-          return false;
-        }
-        q = solved.q;
+      if (!lift(s, holder, targets.holding.q, above_hold)) return false;
+      // The holder goes first. When the other arm's pose is in its way, the other arm parks first, and then the
+      // holder goes (the candidate check of the targets made sure that the hold is free of the parked arm).
+      const Snapshot before_hold = snapshot();
+      if (!hold(s, holder, above_hold, targets.holding)) {
+        if (world_.arms[rotator].q.isApprox(arms_[rotator].park)) return false;
+        restore(before_hold);
+        if (!transit(s, rotator, arms_[rotator].park, "park")) return false;
+        if (!hold(s, holder, above_hold, targets.holding)) return false;
       }
-      above_hold = q;
-      if (!transit(s, holder, above_hold, "hold-transit")) return false;
-      if (!straight(s, holder, targets.holding.q, "hold-approach")) return false;
-      if (!grip(s, holder, true, targets.holding.link)) return false;
+    } else if (!world_.arms[holder].q.isApprox(arms_[holder].park)) {
+      if (!transit(s, holder, arms_[holder].park, "park")) return false;  // j1: nothing to hold, out of the way
     }
     const std::vector<Waypoint>& waypoints = targets.rotating.waypoints;
     const std::vector<std::vector<double>> objects = waypoint_objects(waypoints, before, targets.rotation);
@@ -131,7 +142,15 @@ class StepPlanner {
       }
       if (!ok) return false;
     }
-    if (targets.holding.holds && !straight(s, holder, above_hold, "hold-retreat")) return false;
+    if (targets.holding.holds) {
+      // Up from the link; when the other arm, retreated above its own link, is in the way, it parks first.
+      const Snapshot before_retreat = snapshot();
+      if (!straight(s, holder, above_hold, "hold-retreat")) {
+        restore(before_retreat);
+        if (!transit(s, rotator, arms_[rotator].park, "park") || !straight(s, holder, above_hold, "hold-retreat"))
+          return false;
+      }
+    }
     return true;
   }
 
@@ -143,6 +162,41 @@ class StepPlanner {
     std::vector<Eigen::VectorXd> q;
     for (const Arm& arm : arms) q.push_back(arm.start);
     return q;
+  }
+
+  /// Everything a failed attempt changes, to go back and try otherwise.
+  struct Snapshot {
+    WorldState world;
+    TrajectoryBuilder builder;
+    std::size_t failures, transits, planned_transits;
+  };
+  Snapshot snapshot() const {
+    return {world_, builder_, result_.failures.size(), result_.statistics.transits,
+            result_.statistics.planned_transits};
+  }
+  void restore(const Snapshot& saved) {
+    world_ = saved.world;
+    builder_ = saved.builder;
+    result_.failures.resize(saved.failures);
+    result_.statistics.transits = saved.transits;
+    result_.statistics.planned_transits = saved.planned_transits;
+  }
+
+  bool lift(std::size_t step, std::size_t holder, const Eigen::VectorXd& hold_q, Eigen::VectorXd& above) {
+    std::string why;
+    const std::optional<Eigen::VectorXd> lifted = lift_hold(arms_[holder], scene_, options_.targets.ik, hold_q, why);
+    if (!lifted) {
+      fail(step, arms_[holder].name, "hold-approach", why);
+      return false;
+    }
+    above = *lifted;
+    return true;
+  }
+
+  /// The holder: transit to above its link, straight down, close.
+  bool hold(std::size_t step, std::size_t holder, const Eigen::VectorXd& above, const HoldTarget& target) {
+    return transit(step, holder, above, "hold-transit") && straight(step, holder, target.q, "hold-approach") &&
+           grip(step, holder, true, target.link);
   }
 
   void fail(std::size_t step, const std::string& arm, const std::string& phase, const std::string& reason) {
@@ -168,7 +222,7 @@ class StepPlanner {
     if (!transit.straight) ++result_.statistics.planned_transits;
     for (std::size_t k = 1; k < transit.path.size(); ++k) {
       world_.arms[arm].q = transit.path[k];
-      builder_.move(positions(), {step, "transit", arms_[arm].name, transit.straight ? "straight" : "rrt-connect"});
+      builder_.move(positions(), {step, phase, arms_[arm].name, transit.straight ? "straight" : "rrt-connect"});
     }
     return true;
   }
@@ -224,51 +278,88 @@ std::string MotionResult::describe_failures() const {
   return text;
 }
 
+std::optional<ArmFailure> check_candidate(const CollisionChecker& checker, const std::vector<Arm>& arms,
+                                          const Scene& scene, const IkOptions& ik, const StepTargets& candidate,
+                                          const std::vector<double>& before) {
+  const std::size_t holder = index_of(arms, candidate.holding.arm);
+  const std::size_t rotator = 1 - holder;
+  const std::vector<Waypoint>& waypoints = candidate.rotating.waypoints;
+  const auto failure = [&](const Waypoint& waypoint, std::size_t index, const Contact& contact) {
+    return ArmFailure{candidate.rotating.arm,
+                      "rotating",
+                      candidate.rotating.link,
+                      waypoint.kind,
+                      index,
+                      waypoint.pose.position,
+                      waypoint.pose.yaw_deg,
+                      FailureReason::collision,
+                      contact.describe()};
+  };
+  WorldState world;
+  world.arms.resize(2);
+  world.arms[holder] = {candidate.holding.q, candidate.holding.holds,
+                        candidate.holding.holds ? candidate.holding.link : 0};
+  world.absolute_deg = before;
+  if (candidate.holding.holds) {
+    // The rotating arm parks when it is in the holder's way: the hold, and the way down to it and back up, must
+    // leave room for that.
+    world.arms[rotator] = {arms[rotator].park, false, 0};
+    std::optional<Contact> contact = checker.check(world);
+    std::string why;
+    if (!contact) {
+      if (const std::optional<Eigen::VectorXd> above = lift_hold(arms[holder], scene, ik, candidate.holding.q, why)) {
+        WorldState lifted = world;
+        lifted.arms[holder] = {*above, false, 0};
+        contact = checker.check_motion(lifted, world);
+      }
+    }
+    if (contact || !why.empty()) {
+      ArmFailure parked = failure(waypoints.front(), 0, contact.value_or(Contact{}));
+      if (!contact) {
+        parked.reason = FailureReason::out_of_reach;
+        parked.detail = why;
+      }
+      parked.arm = candidate.holding.arm;
+      parked.role = "holding";
+      parked.link = candidate.holding.link;
+      parked.waypoint = WaypointKind::grasp;
+      parked.position = candidate.holding.pose.position;
+      parked.yaw_deg = candidate.holding.pose.yaw_deg;
+      parked.detail += " (the other arm parked)";
+      return parked;
+    }
+  }
+  const std::vector<std::vector<double>> objects = waypoint_objects(waypoints, before, candidate.rotation);
+  // Every waypoint, and every segment after the first (the grasped motions: approach, arc, release, retreat).
+  WorldState previous;
+  for (std::size_t w = 0; w < waypoints.size(); ++w) {
+    const Waypoint& waypoint = waypoints[w];
+    world.arms[rotator] = {waypoint.q, waypoint.gripper_closed, waypoint.gripper_closed ? candidate.rotating.link : 0};
+    world.absolute_deg = objects[w];
+    std::optional<Contact> contact = checker.check(world);
+    if (!contact && w > 0) {
+      // The segment is made in the gripper state of its start (the gripper changes at the waypoints).
+      WorldState to = world;
+      to.arms[rotator].closed = previous.arms[rotator].closed;
+      to.arms[rotator].grasped_link = previous.arms[rotator].grasped_link;
+      contact = checker.check_motion(previous, to);
+    }
+    if (contact) return failure(waypoint, w, *contact);
+    previous = world;
+  }
+  return std::nullopt;
+}
+
 MotionResult plan_motions(const std::vector<Arm>& arms, const Scene& scene, const CollisionGeometry& geometry,
                           const articulated::ArticulatedObject& object, const std::vector<double>& initial_absolute,
                           const std::vector<articulated::DecodedStep>& steps, const MotionOptions& options) {
   const CollisionChecker checker(geometry, arms, scene, object, options.collision);
   MotionResult result;
 
-  // Targets whose every waypoint is free of collisions (the other assignment is tried when one is not).
+  // Targets whose every waypoint and grasped segment is free of collisions (else the next candidate is tried).
   TargetOptions target_options = options.targets;
-  target_options.accept = [&](const StepTargets& candidate,
-                              const std::vector<double>& before) -> std::optional<ArmFailure> {
-    const std::size_t holder = index_of(arms, candidate.holding.arm);
-    WorldState world;
-    world.arms.resize(2);
-    world.arms[holder] = {candidate.holding.q, candidate.holding.holds,
-                          candidate.holding.holds ? candidate.holding.link : 0};
-    const std::vector<Waypoint>& waypoints = candidate.rotating.waypoints;
-    const std::vector<std::vector<double>> objects = waypoint_objects(waypoints, before, candidate.rotation);
-    // Every waypoint, and every segment after the first (the grasped motions: approach, arc, release, retreat).
-    WorldState previous;
-    for (std::size_t w = 0; w < waypoints.size(); ++w) {
-      const Waypoint& waypoint = waypoints[w];
-      world.arms[1 - holder] = {waypoint.q, waypoint.gripper_closed,
-                                waypoint.gripper_closed ? candidate.rotating.link : 0};
-      world.absolute_deg = objects[w];
-      std::optional<Contact> contact = checker.check(world);
-      if (!contact && w > 0) {
-        // The segment is made in the gripper state of its start (the gripper changes at the waypoints).
-        WorldState to = world;
-        to.arms[1 - holder].closed = previous.arms[1 - holder].closed;
-        to.arms[1 - holder].grasped_link = previous.arms[1 - holder].grasped_link;
-        contact = checker.check_motion(previous, to);
-      }
-      if (contact)
-        return ArmFailure{candidate.rotating.arm,
-                          "rotating",
-                          candidate.rotating.link,
-                          waypoint.kind,
-                          w,
-                          waypoint.pose.position,
-                          waypoint.pose.yaw_deg,
-                          FailureReason::collision,
-                          contact->describe()};
-      previous = world;
-    }
-    return std::nullopt;
+  target_options.accept = [&](const StepTargets& candidate, const std::vector<double>& before) {
+    return check_candidate(checker, arms, scene, options.targets.ik, candidate, before);
   };
   const auto targets_started = Clock::now();
   result.targets = plan_targets(arms, scene, object, initial_absolute, steps, target_options);

@@ -16,17 +16,21 @@ std::vector<ArmSpec> Scene::baxter_arms() {
   // The untuck pose (baxter_tools tuck_arms.py): grippers above the table, pointing down. The right arm is
   // the mirror image: s0, e0, w0 and w2 negated.
   const double left[] = {-0.08, -1.0, -1.19, 1.94, 0.67, 1.03, -0.50};
+  // The neutral pose (baxter_interface Limb.move_to_neutral), the same for both arms.
+  const double neutral[] = {0.0, -0.55, 0.0, 0.75, 0.0, 1.26, 0.0};
   const double mirror[] = {-1, 1, -1, 1, -1, 1, -1};
   const char* joints[] = {"s0", "s1", "e0", "e1", "w0", "w1", "w2"};
   std::vector<ArmSpec> arms;
   for (const std::string side : {"left", "right"}) {
-    ArmSpec arm{side, "base", side + "_gripper", {}};
+    ArmSpec arm{side, "base", side + "_gripper", {}, {}};
     // Pad gap = 2 × (inner face + finger travel 0.020833 when open); inner face 8 mm (paddle), 3.25 mm (half round).
     const double inner_face = side == "left" ? 0.008 : 0.00325;
     arm.jaw_closed = 2 * inner_face;
     arm.jaw_open = 2 * (inner_face + 0.020833);
-    for (int i = 0; i < 7; ++i)
+    for (int i = 0; i < 7; ++i) {
       arm.start.emplace_back(side + "_" + joints[i], side == "left" ? left[i] : left[i] * mirror[i]);
+      arm.park.emplace_back(side + "_" + joints[i], neutral[i]);
+    }
     arms.push_back(std::move(arm));
   }
   return arms;
@@ -95,17 +99,18 @@ class Reader {
 };
 
 ArmSpec read_arm(const Reader& reader) {
-  reader.allow_only({"name", "base_link", "tip_link", "start", "jaw"});
+  reader.allow_only({"name", "base_link", "tip_link", "start", "park", "jaw"});
   ArmSpec arm;
   reader.string("name", arm.name, true);
   reader.string("base_link", arm.base_link, true);
   reader.string("tip_link", arm.tip_link, true);
-  if (reader.has("start")) {
-    const Reader start = reader.object("start");
-    for (const auto& [joint, value] : start.value().items()) {
+  for (const char* pose : {"start", "park"}) {
+    if (!reader.has(pose)) continue;
+    const Reader joints = reader.object(pose);
+    for (const auto& [joint, value] : joints.value().items()) {
       double angle = 0;
-      start.number(joint.c_str(), angle);
-      arm.start.emplace_back(joint, angle);
+      joints.number(joint.c_str(), angle);
+      (std::string(pose) == "start" ? arm.start : arm.park).emplace_back(joint, angle);
     }
   }
   if (reader.has("jaw")) {
@@ -213,12 +218,14 @@ std::string write_scene(const Scene& scene) {
                        {"end_margin", scene.grasp.end_margin}};
   document["arms"] = json::array();
   for (const ArmSpec& arm : scene.arms) {
-    json start = json::object();
+    json start = json::object(), park = json::object();
     for (const auto& [joint, value] : arm.start) start[joint] = value;
+    for (const auto& [joint, value] : arm.park) park[joint] = value;
     document["arms"].push_back({{"name", arm.name},
                                 {"base_link", arm.base_link},
                                 {"tip_link", arm.tip_link},
                                 {"start", start},
+                                {"park", park},
                                 {"jaw", {{"closed", arm.jaw_closed}, {"open", arm.jaw_open}}}});
   }
   return document.dump(2) + "\n";

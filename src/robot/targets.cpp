@@ -310,7 +310,9 @@ TargetsResult plan_targets(const std::vector<Arm>& arms, const Scene& scene,
     };
     for (std::size_t holder = 0; holder < 2; ++holder) {
       const std::size_t rotator = 1 - holder;
-      HoldTarget hold{arms[holder].name, held_link, held_link > 0, spacing.holder_along, {}, current[holder]};
+      // For j1 nothing is held: the other arm waits at its park pose, out of the way.
+      HoldTarget hold{arms[holder].name,    held_link, held_link > 0,
+                      spacing.holder_along, {},        held_link > 0 ? current[holder] : arms[holder].park};
       if (held_link > 0) {
         if (auto failure = jaw_failure(arms[holder], "holding", held_link,
                                        link_grasp(scene, object, before, held_link, spacing.holder_along))) {
@@ -323,60 +325,74 @@ TargetsResult plan_targets(const std::vector<Arm>& arms, const Scene& scene,
         infeasible.failures.push_back(std::move(*failure));
         continue;
       }
-      // Each arm's feasible grasps (both yaws), combined, least motion first; the first one accepted counts.
-      std::vector<std::pair<HoldTarget, double>> holds;
-      if (held_link > 0) {
-        const LinkGrasp grasp = link_grasp(scene, object, before, held_link, spacing.holder_along);
-        const std::vector<ArmPlan> plans = both_yaws(
-            arms[holder], current[holder],
-            [&](double flip) {
-              return std::vector<WaypointGoal>{{WaypointKind::grasp, true, grasp.position, grasp.heading_deg + flip}};
-            },
-            scene, options.ik, "holding", held_link);
-        if (!plans.front().ok) {
-          infeasible.failures.push_back(plans.front().failure);
-          continue;
-        }
-        for (const ArmPlan& plan : plans) {
-          HoldTarget held = hold;
-          held.pose = plan.waypoints.front().pose;
-          held.q = plan.waypoints.front().q;
-          holds.emplace_back(held, plan.motion);
-        }
-      } else {
-        hold.pose = gripper_pose(arms[holder].chain, hold.q);  // parked where it is
-        holds.emplace_back(hold, 0.0);
-      }
-      const std::vector<ArmPlan> turns = both_yaws(
-          arms[rotator], current[rotator],
-          [&](double flip) { return rotation_goals(scene, object, before, rotation, flip, spacing.rotator_along); },
-          scene, options.ik, "rotating", rotation.joint);
-      if (!turns.front().ok) {
-        infeasible.failures.push_back(turns.front().failure);
-        continue;
-      }
-      std::vector<StepTargets> candidates;
-      for (const auto& [held, hold_motion] : holds)
-        for (const ArmPlan& turn : turns)
-          candidates.push_back(
-              StepTargets{s + 1, step.action, rotation, held,
-                          RotateTarget{arms[rotator].name, rotation.joint, spacing.rotator_along, turn.waypoints},
-                          hold_motion + turn.motion});
-      std::stable_sort(candidates.begin(), candidates.end(),
-                       [](const StepTargets& a, const StepTargets& b) { return a.joint_motion < b.joint_motion; });
-      std::optional<ArmFailure> rejected;
-      for (StepTargets& candidate : candidates) {
-        if (options.accept) {
-          if (std::optional<ArmFailure> failure = options.accept(candidate, before)) {
-            if (!rejected) rejected = std::move(failure);
+      // Each arm's feasible grasps (both yaws), combined, least motion first; the first one accepted counts. The
+      // IK is seeded from where the arms are; when none of those is accepted, from where they started, so that a
+      // step found executable from the start poses (robot::RotationTest) stays executable whatever came before.
+      std::optional<ArmFailure> kinematic, rejected;
+      bool accepted = false;
+      const bool moved =
+          !current[holder].isApprox(arms[holder].start) || !current[rotator].isApprox(arms[rotator].start);
+      for (int seeding = 0; seeding < (moved ? 2 : 1) && !accepted; ++seeding) {
+        const Eigen::VectorXd& hold_from = seeding == 0 ? current[holder] : arms[holder].start;
+        const Eigen::VectorXd& turn_from = seeding == 0 ? current[rotator] : arms[rotator].start;
+        std::vector<std::pair<HoldTarget, double>> holds;
+        if (held_link > 0) {
+          const LinkGrasp grasp = link_grasp(scene, object, before, held_link, spacing.holder_along);
+          const std::vector<ArmPlan> plans = both_yaws(
+              arms[holder], hold_from,
+              [&](double flip) {
+                return std::vector<WaypointGoal>{{WaypointKind::grasp, true, grasp.position, grasp.heading_deg + flip}};
+              },
+              scene, options.ik, "holding", held_link);
+          if (!plans.front().ok) {
+            if (!kinematic) kinematic = plans.front().failure;
             continue;
           }
+          for (const ArmPlan& plan : plans) {
+            HoldTarget held = hold;
+            held.pose = plan.waypoints.front().pose;
+            held.q = plan.waypoints.front().q;
+            holds.emplace_back(held, plan.motion + (hold_from - current[holder]).cwiseAbs().sum());
+          }
+        } else {
+          hold.pose = gripper_pose(arms[holder].chain, hold.q);
+          holds.emplace_back(hold, (hold.q - current[holder]).cwiseAbs().sum());
         }
-        if (!best || candidate.joint_motion < best->joint_motion) best = std::move(candidate);
-        rejected.reset();
-        break;
+        const std::vector<ArmPlan> turns = both_yaws(
+            arms[rotator], turn_from,
+            [&](double flip) { return rotation_goals(scene, object, before, rotation, flip, spacing.rotator_along); },
+            scene, options.ik, "rotating", rotation.joint);
+        if (!turns.front().ok) {
+          if (!kinematic) kinematic = turns.front().failure;
+          continue;
+        }
+        std::vector<StepTargets> candidates;
+        for (const auto& [held, hold_motion] : holds)
+          for (const ArmPlan& turn : turns)
+            candidates.push_back(
+                StepTargets{s + 1, step.action, rotation, held,
+                            RotateTarget{arms[rotator].name, rotation.joint, spacing.rotator_along, turn.waypoints},
+                            hold_motion + turn.motion + (turn_from - current[rotator]).cwiseAbs().sum()});
+        std::stable_sort(candidates.begin(), candidates.end(),
+                         [](const StepTargets& a, const StepTargets& b) { return a.joint_motion < b.joint_motion; });
+        for (StepTargets& candidate : candidates) {
+          if (options.accept) {
+            if (std::optional<ArmFailure> failure = options.accept(candidate, before)) {
+              if (!rejected) rejected = std::move(failure);
+              continue;
+            }
+          }
+          if (!best || candidate.joint_motion < best->joint_motion) best = std::move(candidate);
+          accepted = true;
+          break;
+        }
       }
-      if (rejected) infeasible.failures.push_back(std::move(*rejected));
+      if (accepted) continue;
+      if (rejected) {
+        infeasible.failures.push_back(std::move(*rejected));
+      } else if (kinematic) {
+        infeasible.failures.push_back(std::move(*kinematic));
+      }
     }
 
     if (best) {

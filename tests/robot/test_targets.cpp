@@ -171,7 +171,7 @@ TEST(Targets, ArcStepsAreSmall) {
 
 TEST(Targets, TheArmThatCanReachRotates) {
   // Far to the robot's left only the left arm gets to the object; turning j1 needs no holder, so the right
-  // arm stays parked at its start.
+  // arm waits at its park pose, out of the way.
   Fixture f;
   f.scene.object_base = articulated::Pose2{-0.05, 0.55, 0};
   const TargetsResult result = plan_targets(f.arms, f.scene, f.object, f.initial, f.steps({{1, 1, 30}}));
@@ -179,7 +179,8 @@ TEST(Targets, TheArmThatCanReachRotates) {
   EXPECT_EQ(result.steps[0].rotating.arm, "left");
   EXPECT_EQ(result.steps[0].holding.arm, "right");
   EXPECT_FALSE(result.steps[0].holding.holds);
-  EXPECT_EQ(result.steps[0].holding.q, f.arms[1].start);
+  EXPECT_EQ(result.steps[0].holding.q, f.arms[1].park);
+  EXPECT_FALSE(f.arms[1].park.isApprox(f.arms[1].start));
 }
 
 TEST(Targets, ConsecutiveStepsStartWhereThePreviousEnded) {

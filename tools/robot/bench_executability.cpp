@@ -1,9 +1,11 @@
-// Plans with and without the executability pruner (robot::ExecutabilityTest inside pipeline::configuration_pruner)
-// and reports plan lengths, planning times and whether plan_motions can execute the plan; also the collision
-// checker's rate. Usage: bench_executability [SOURCE_DIR] (default: the source tree it was built from).
+// Plans with and without the arm pruner (pipeline::arm_pruner: every rotation checked by robot::RotationTest) and
+// reports plan lengths, planning times and whether plan_motions can execute the plan; then the motion planning time
+// per step and the collision checker's rate. Usage: bench_executability [SOURCE_DIR] (default: the source tree it
+// was built from).
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -13,12 +15,12 @@
 #include "artiplan/articulated/encoding.hpp"
 #include "artiplan/articulated/object_file.hpp"
 #include "artiplan/pddl/parser.hpp"
+#include "artiplan/pipeline/arm_pruner.hpp"
 #include "artiplan/pipeline/collision.hpp"
 #include "artiplan/planner.hpp"
-#include "artiplan/robot/executability.hpp"
 #include "artiplan/robot/motion.hpp"
+#include "artiplan/robot/rotation_test.hpp"
 #include "artiplan/search/search.hpp"
-#include "artiplan/task/grounder.hpp"
 
 namespace {
 
@@ -32,7 +34,8 @@ struct Case {
   std::string name;
   articulated::ArticulatedObject object;
   robot::Scene scene;
-  std::vector<int> initial, goal;  // absolute orientations in steps of 90°
+  std::vector<int> initial, goal;                       // absolute orientations in steps of 90°
+  double min_x = 1, max_x = -1, min_y = 1, max_y = -1;  // the workspace (table frame), empty: anywhere
 };
 
 struct CaseOutcome {
@@ -41,18 +44,12 @@ struct CaseOutcome {
   double planning_seconds = 0;
   bool executable = false;
   double motion_seconds = 0;
+  std::uint64_t rotations = 0, link_poses = 0;
   std::string why;
 };
 
-enum class Pruner { self_collision, every_link, every_joint };
-const char* name_of(Pruner p) {
-  return p == Pruner::self_collision ? "self-collision"
-         : p == Pruner::every_link   ? "+ every link graspable"
-                                     : "+ every joint turnable";
-}
-
 CaseOutcome run(const Case& c, const pddl::Domain& domain, const std::vector<robot::Arm>& arms,
-                const robot::CollisionGeometry& geometry, Pruner pruner) {
+                const robot::CollisionGeometry& geometry, bool ask_arms) {
   CaseOutcome outcome;
   const articulated::Codec codec(articulated::Model::conditional, c.object.num_links(), 90);
   Planner planner = Planner::from_ast(domain, codec.problem(c.name, c.initial, c.goal));
@@ -61,30 +58,25 @@ CaseOutcome run(const Case& c, const pddl::Domain& domain, const std::vector<rob
     return outcome;
   }
   const articulated::Codec::Binding binding = codec.bind(planner.task());
-  articulated::ArticulatedObject placed = c.object;
-  robot::ExecutabilityOptions test_options;
-  test_options.mode = pruner == Pruner::every_link ? robot::ExecutabilityOptions::Mode::every_link
-                                                   : robot::ExecutabilityOptions::Mode::every_joint;
-  robot::ExecutabilityTest test(arms, c.scene, geometry, placed, test_options);
-  const bool executability = pruner != Pruner::self_collision;
-  std::vector<double> initial;
-  for (int k : c.initial) initial.push_back(90.0 * k);
-  if (executability && !test(initial)) {
-    outcome.why =
-        "initial configuration blocked at " + std::to_string(*test.blocked_joint(initial)) + " (accepted anyway); ";
-    test.accept_always(initial);
-  }
+  const auto lies_flat = [&c](const std::vector<double>& absolute) {
+    if (pipeline::self_colliding(c.object, absolute, 0.02)) return false;
+    if (c.min_x > c.max_x) return true;
+    for (const articulated::Point2& p : articulated::chain_points(c.object, absolute))
+      if (p.x < c.min_x || p.x > c.max_x || p.y < c.min_y || p.y > c.max_y) return false;
+    return true;
+  };
+  auto test = std::make_shared<robot::RotationTest>(arms, c.scene, geometry, c.object);
   search::SearchOptions options;
   options.limits.time_seconds = 60;
-  options.pruner = pipeline::configuration_pruner(binding, [&](const std::vector<double>& absolute) {
-    if (pipeline::self_colliding(placed, absolute, 0.02)) return false;
-    return !executability || test(absolute);
-  });
+  options.pruner = ask_arms ? pipeline::arm_pruner(binding, test, 90, c.initial, lies_flat)
+                            : pipeline::configuration_pruner(binding, lies_flat);
   const auto started = Clock::now();
   const Outcome result = planner.solve(options);
   outcome.planning_seconds = seconds_since(started);
+  outcome.rotations = test->statistics().rotations;
+  outcome.link_poses = test->statistics().link_poses;
   if (!result.solved()) {
-    outcome.why += std::string("no plan: ") + to_string(result.code);
+    outcome.why = std::string("no plan: ") + to_string(result.code);
     return outcome;
   }
   outcome.solved = true;
@@ -99,9 +91,9 @@ CaseOutcome run(const Case& c, const pddl::Domain& domain, const std::vector<rob
   outcome.motion_seconds = seconds_since(motion_started);
   outcome.executable = motions.ok();
   if (!motions.ok()) {
-    outcome.why += motions.describe_failures();
+    outcome.why = motions.describe_failures();
     if (const std::size_t newline = outcome.why.find('\n'); newline != std::string::npos) outcome.why.resize(newline);
-    if (outcome.why.size() > 400) outcome.why = outcome.why.substr(0, 397) + "...";
+    if (outcome.why.size() > 300) outcome.why = outcome.why.substr(0, 297) + "...";
   }
   return outcome;
 }
@@ -118,23 +110,34 @@ int main(int argc, char** argv) {
 
   std::vector<Case> cases;
   {
+    // The demo as tools/demo.sh runs it (its workspace), without the disturbance.
     Case demo{"demo (7 x 20 cm)",
               articulated::load_object_description((root / "data/demo/object.json").string()).object,
               robot::load_scene((root / "data/demo/scene.json").string()),
               {1, 1, 1, 1, 1, 1, 0},
-              {1, 1, 1, 0, 3, 3, 3}};
+              {1, 1, 1, 0, 3, 3, 3},
+              -0.35,
+              0.15,
+              -0.65,
+              0.65};
     cases.push_back(demo);
   }
-  robot::Scene front;  // three 20 cm links 0.6 m in front of the robot
-  const articulated::ArticulatedObject three{{0.2, 0.2, 0.2}, {-0.05, -0.35, 90}};
+  // Generated: three 20 cm links with j1 0.45 m in front of the robot and 0.3 m to its right (the default table
+  // frame is 0.65 m ahead), kept in a workspace where both arms work (0.35-0.85 m ahead, 0.45 m to either side);
+  // start and goal drawn at random among the configurations that lie flat inside it.
+  robot::Scene front;
+  const articulated::ArticulatedObject three{{0.2, 0.2, 0.2}, {-0.2, -0.3, 90}};
+  const double min_x = -0.3, max_x = 0.2, min_y = -0.45, max_y = 0.45;
   std::mt19937_64 random(7);
   const auto lies_flat = [&](const std::vector<int>& steps) {
     std::vector<double> absolute;
     for (int k : steps) absolute.push_back(90.0 * k);
+    for (const articulated::Point2& p : articulated::chain_points(three, absolute))
+      if (p.x < min_x || p.x > max_x || p.y < min_y || p.y > max_y) return false;
     return !pipeline::self_colliding(three, absolute, 0.02);
   };
   while (cases.size() < 9) {
-    Case c{"three links #" + std::to_string(cases.size()), three, front, {}, {}};
+    Case c{"three links #" + std::to_string(cases.size()), three, front, {}, {}, min_x, max_x, min_y, max_y};
     for (int j = 0; j < 3; ++j) {
       c.initial.push_back(static_cast<int>(random() % 4));
       c.goal.push_back(static_cast<int>(random() % 4));
@@ -142,14 +145,17 @@ int main(int argc, char** argv) {
     if (c.initial != c.goal && lies_flat(c.initial) && lies_flat(c.goal)) cases.push_back(c);
   }
 
-  std::printf("| case | pruner | plan length | planning (s) | executable | motions (s) | why not |\n");
-  std::printf("|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| case | arm pruner | plan length | planning (s) | rotations asked | link poses solved | executable | "
+      "motions (s) | why not |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
   for (const Case& c : cases) {
     const std::vector<robot::Arm> arms = robot::make_arms(model, c.scene);
-    for (const Pruner pruner : {Pruner::self_collision, Pruner::every_link, Pruner::every_joint}) {
-      const CaseOutcome o = run(c, domain, arms, geometry, pruner);
-      std::printf("| %s | %s | %s | %.3f | %s | %.2f | %s |\n", c.name.c_str(), name_of(pruner),
+    for (const bool ask_arms : {false, true}) {
+      const CaseOutcome o = run(c, domain, arms, geometry, ask_arms);
+      std::printf("| %s | %s | %s | %.3f | %llu | %llu | %s | %.2f | %s |\n", c.name.c_str(), ask_arms ? "yes" : "no",
                   o.solved ? std::to_string(o.length).c_str() : "-", o.planning_seconds,
+                  static_cast<unsigned long long>(o.rotations), static_cast<unsigned long long>(o.link_poses),
                   o.solved ? (o.executable ? "yes" : "no") : "-", o.motion_seconds, o.why.c_str());
       std::fflush(stdout);
     }
@@ -157,6 +163,7 @@ int main(int argc, char** argv) {
 
   // Motion planning per step on the executable plan of the robot tests (tests/robot/test_motion.cpp).
   {
+    const articulated::ArticulatedObject test_object{{0.2, 0.2, 0.2}, {-0.05, -0.35, 90}};
     const std::vector<robot::Arm> arms = robot::make_arms(model, front);
     std::vector<articulated::DecodedStep> steps;
     std::vector<double> absolute{0, 0, 0};
@@ -169,7 +176,7 @@ int main(int argc, char** argv) {
       steps.push_back(step);
     }
     const auto started = Clock::now();
-    const robot::MotionResult result = robot::plan_motions(arms, front, geometry, three, {0, 0, 0}, steps);
+    const robot::MotionResult result = robot::plan_motions(arms, front, geometry, test_object, {0, 0, 0}, steps);
     const double total = seconds_since(started);
     std::printf(
         "\nthree-link test plan: %s, %zu steps, targets %.3f s, motions %.3f s (total %.3f s), %zu transits "

@@ -69,6 +69,10 @@ struct LoopConfig {
   /// is refused as unreachable.
   std::optional<robot::CollisionGeometry> collision_geometry;
   bool plan_motions = false;
+  /// With plan_motions: the planner asks the arms (pipeline::arm_pruner), so that it returns only plans whose every
+  /// rotation some arm assignment can execute, free of collisions along the arc; without it, plans are made for the
+  /// object alone and a plan the arms cannot execute is refused afterwards.
+  bool ask_arms = true;
   search::SearchOptions search;
   std::string domains_directory;  ///< where domains/articulated/*.pddl are
   /// The reading of the first image when the caller has already made it; run_loop then starts from it instead of

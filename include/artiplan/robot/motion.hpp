@@ -9,6 +9,7 @@
 // See docs/robot.md.
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,16 @@ struct MotionResult {
   /// Every reason the plan cannot be executed, one per line (infeasible targets, then motion failures).
   [[nodiscard]] std::string describe_failures() const;
 };
+
+/// The collision check plan_motions makes of every candidate assignment of a step (its TargetOptions::accept), with
+/// the object's orientations `before` the step: every waypoint of the rotating arm with the other arm at its hold
+/// (for j1: at its park pose), every segment between them with the object turning along the arc (the sweep), and
+/// the hold with the way down to it and back up (the approach height of `scene`, solved with `ik`) with the rotating
+/// arm at its park pose (where it waits when it is in the holder's way). The failure (the waypoint and the colliding
+/// pair), or nothing when the candidate is free.
+std::optional<ArmFailure> check_candidate(const CollisionChecker& checker, const std::vector<Arm>& arms,
+                                          const Scene& scene, const IkOptions& ik, const StepTargets& candidate,
+                                          const std::vector<double>& before);
 
 /// Plans the targets and the motions of every step; stops at the first step that cannot be done.
 MotionResult plan_motions(const std::vector<Arm>& arms, const Scene& scene, const CollisionGeometry& geometry,

@@ -58,6 +58,9 @@ struct ArmSpec {
   std::string base_link;
   std::string tip_link;
   std::vector<std::pair<std::string, double>> start;
+  /// Where the arm waits out of the other arm's way (joint name → value, as `start`; empty: the start pose): while
+  /// the other arm turns j1 alone, and before the other arm moves to a hold that its current pose is in the way of.
+  std::vector<std::pair<std::string, double>> park;
   /// The gap between the finger pads with the gripper closed and open (m): a link narrower than `jaw_closed` cannot
   /// be gripped, one wider than `jaw_open` less 2 mm of play does not fit between the fingers.
   double jaw_closed = 0.0;
@@ -73,8 +76,9 @@ struct Scene {
   std::vector<ArmSpec> arms = baxter_arms();
 
   /// Baxter's arms from `base` to `left_gripper` / `right_gripper`, starting at the untuck pose of tuck_arms.py,
-  /// with the electric gripper's extended_narrow fingers in slot 2: paddle tips on the left (pads 16 mm apart
-  /// closed, 57.7 mm open), half-round tips on the right (6.5 mm, 48.2 mm).
+  /// parking at the neutral pose of baxter_interface (grippers 0.84 m out to the sides, 0.22 m above the table), with
+  /// the electric gripper's extended_narrow fingers in slot 2: paddle tips on the left (pads 16 mm apart closed, 57.7
+  /// mm open), half-round tips on the right (6.5 mm, 48.2 mm).
   static std::vector<ArmSpec> baxter_arms();
 };
 

@@ -25,6 +25,7 @@ struct Arm {
   std::string name;
   KinematicChain chain;
   Eigen::VectorXd start;
+  Eigen::VectorXd park;     ///< out of the other arm's way (the scene's `park`, else `start`)
   double jaw_closed = 0.0;  ///< m between the finger pads, closed (from the scene's ArmSpec)
   double jaw_open = 1.0;    ///< m, open
 };
@@ -57,7 +58,7 @@ struct Waypoint {
 struct HoldTarget {
   std::string arm;
   std::size_t link = 0;  ///< 1-based l_i held; 0 when the rotated joint is j1 (the still side is the table)
-  bool holds = false;    ///< false for j1: the arm stays where it is, out of the way
+  bool holds = false;    ///< false for j1: the arm waits at its park pose (Arm::park), out of the way
   double along = 0.5;    ///< where on the link: fraction of its length from its first joint (0.5: the midpoint)
   GripperPose pose;
   Eigen::VectorXd q;
