@@ -10,6 +10,9 @@ if(cli_test_sources)
       $<$<BOOL:${ARTIPLAN_WITH_ROBOT}>:ARTIPLAN_HAVE_ROBOT=1>
       $<$<BOOL:${ARTIPLAN_HAVE_PIPELINE}>:ARTIPLAN_HAVE_PIPELINE=1>)
   target_include_directories(artiplan_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  if(ARTIPLAN_WITH_ROBOT)  # the independent trajectory witness of tests/robot
+    target_link_libraries(artiplan_cli_tests PRIVATE Eigen3::Eigen)
+  endif()
   add_dependencies(artiplan_cli_tests plan-solve)
   gtest_discover_tests(artiplan_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 endif()

@@ -6,6 +6,9 @@
 #include <nlohmann/json.hpp>
 
 #include "run_command.hpp"
+#ifdef ARTIPLAN_HAVE_ROBOT
+#include "../robot/independent_check.hpp"
+#endif
 
 #ifdef ARTIPLAN_HAVE_PIPELINE
 
@@ -62,6 +65,28 @@ TEST_F(RunCli, ReachesTheGoalAndWritesEveryOutput) {
   EXPECT_EQ(summary.at("replans"), 0);
   EXPECT_NE(slurp(dir_ / "out" / "storyboard.svg").find("<svg"), std::string::npos);
 }
+
+#ifdef ARTIPLAN_HAVE_ROBOT
+TEST_F(RunCli, WithMotionsTheArmsExecuteEveryStepWithoutCollisions) {
+  // The planner asks the arms, so the plan it returns is executable as it is: both arms' timed trajectories are
+  // written, and the independent witness (DH kinematics, capsules, dense sampling) sees no contact in them.
+  const auto r = run(render("0,90,180"), "--goal-angles 90,0,270 --motions");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  for (const char* name : {"trajectory.json", "trajectory.csv", "trajectory.svg", "targets.json"})
+    EXPECT_TRUE(fs::exists(dir_ / "out" / name)) << name;
+  const nlohmann::json trajectory = nlohmann::json::parse(slurp(dir_ / "out" / "trajectory.json"));
+  EXPECT_EQ(trajectory.at("format"), "artiplan-trajectory");
+  artiplan::robot::independent::World world;
+  world.table_x = 0.5;                                                  // scene_near.json
+  world.base_x = -0.1, world.base_y = -0.05, world.base_theta_deg = 0;  // three_links.json
+  world.lengths = {0.2, 0.2, 0.2};
+  world.absolute_deg = {0, 90, 180};
+  const artiplan::robot::independent::Verdict verdict =
+      artiplan::robot::independent::check_trajectory(trajectory, world);
+  EXPECT_FALSE(verdict.collision) << *verdict.collision;
+  EXPECT_GT(verdict.samples, 1000u);
+}
+#endif
 
 TEST_F(RunCli, ADisturbanceIsNoticedAndReplanned) {
   const auto r = run(render("0,90,180"), "--goal-angles 90,0,270 --disturb 1:3:-90");

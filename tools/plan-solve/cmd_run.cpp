@@ -278,7 +278,8 @@ Command run_command() {
         app.add_option("--workspace", args->workspace,
                        "MIN_X,MAX_X,MIN_Y,MAX_Y: table area (m) plans keep the object in (seen and reachable)");
         app.add_flag("--motions", args->motions,
-                     "plan and check both arms' motions (collisions, transits) and write timed trajectories");
+                     "plan asking the arms (only rotations they can execute), plan and check both arms' motions "
+                     "(collisions, transits) and write timed trajectories");
         app.add_flag("--allow-self-collision", args->allow_collisions,
                      "let plans pass through configurations where the object lies on itself");
         app.add_option("--out", args->out, "output directory")->capture_default_str();
