@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
@@ -78,6 +79,7 @@ struct CollisionChecker::Impl {
   articulated::ArticulatedObject object;
   TableFrame table;
   std::set<std::pair<std::string, std::string>> disabled;
+  std::vector<std::vector<std::pair<std::size_t, std::size_t>>> self_pairs;  ///< per arm: shape indices checked
   mutable std::uint64_t checks = 0;
   fcl::CollisionRequestd request;
 
@@ -89,6 +91,22 @@ struct CollisionChecker::Impl {
     request.gjk_solver_type = fcl::GJKSolverType::GST_INDEP;  // FCL issue #508: libccd box–box is unreliable
     for (const Arm& arm : arm_list) arms.push_back(build_arm(geometry, arm));
     for (const auto& pair : geometry.arm_arm_disabled) disabled.insert(pair);
+    for (const ArmModel& model : arms) {
+      std::vector<std::pair<std::size_t, std::size_t>> pairs;
+      const auto index = [&](const std::string& name) -> std::optional<std::size_t> {
+        for (std::size_t k = 0; k < model.shapes.size(); ++k)
+          if (model.shapes[k].shape.name == name) return k;
+        return std::nullopt;
+      };
+      for (const auto& [first, second] : geometry.self_enabled) {
+        const std::optional<std::size_t> a = index(first), b = index(second);
+        if (!a || !b)
+          throw RobotModelError("collision geometry: self_enabled: arm '" + model.arm.name + "' has no shape '" +
+                                (a ? second : first) + "'");
+        pairs.emplace_back(*a, *b);
+      }
+      self_pairs.push_back(std::move(pairs));
+    }
     for (const CollisionShape& shape : geometry.body) {
       fixed.push_back(make_object("body." + shape.name, make_geometry(shape, 0), shape.offset));
     }
@@ -212,6 +230,10 @@ struct CollisionChecker::Impl {
         }
       }
     }
+    for (std::size_t a = 0; a < arms.size(); ++a)
+      for (const auto& [first, second] : self_pairs[a])
+        if (collide(arms[a].shapes[first].object, arms[a].shapes[second].object))
+          return Contact{arms[a].shapes[first].object.label, arms[a].shapes[second].object.label};
     for (const ArmShape& first : arms[0].shapes)
       for (const ArmShape& second : arms[1].shapes) {
         if (disabled.count({first.shape.name, second.shape.name}) != 0) continue;

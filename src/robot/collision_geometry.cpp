@@ -129,7 +129,8 @@ CollisionGeometry parse_collision_geometry(const std::string& json_text, const s
   if (!document.is_object()) fail(source, "document", "expected an object");
   for (const auto& [key, ignored] : document.items())
     if (key != "format" && key != "version" && key != "robot" && key != "sources" && key != "tip_frames" &&
-        key != "finger_travel" && key != "arm" && key != "fingertips" && key != "arm_arm_disabled" && key != "body")
+        key != "finger_travel" && key != "arm" && key != "fingertips" && key != "arm_arm_disabled" &&
+        key != "self_enabled" && key != "body")
       fail(source, key, "unknown field");
   if (document.value("format", "") != "artiplan-collision") fail(source, "format", "expected \"artiplan-collision\"");
   if (!document.contains("version") || document["version"] != 1) fail(source, "version", "expected 1");
@@ -163,6 +164,16 @@ CollisionGeometry parse_collision_geometry(const std::string& json_text, const s
       if (!pair.is_array() || pair.size() != 2 || !pair[0].is_string() || !pair[1].is_string())
         fail(source, "arm_arm_disabled[" + std::to_string(i) + "]", "expected [name, name]");
       geometry.arm_arm_disabled.emplace_back(pair[0].get<std::string>(), pair[1].get<std::string>());
+    }
+  }
+  if (document.contains("self_enabled")) {
+    const json& pairs = document["self_enabled"];
+    if (!pairs.is_array()) fail(source, "self_enabled", "expected an array of [name, name]");
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      const json& pair = pairs[i];
+      if (!pair.is_array() || pair.size() != 2 || !pair[0].is_string() || !pair[1].is_string())
+        fail(source, "self_enabled[" + std::to_string(i) + "]", "expected [name, name]");
+      geometry.self_enabled.emplace_back(pair[0].get<std::string>(), pair[1].get<std::string>());
     }
   }
   if (document.contains("body")) geometry.body = read_shapes(document["body"], source, "body", false);

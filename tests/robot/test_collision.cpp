@@ -143,3 +143,34 @@ TEST(Collision, SegmentsAreSampledFinelyEnoughToFindAContactBetweenFreeEnds) {
 
 }  // namespace
 }  // namespace artiplan::robot
+
+namespace artiplan::robot {
+namespace {
+
+TEST(Collision, SelfCollisionWithinOneArmIsFoundAndTheNamedPosesAreFree) {
+  // The SRDF's non-adjacent pairs of one arm are checked: among configurations spread over the limits some fold
+  // the arm onto itself (the other arm parked, out of reach of it), while the untuck and neutral poses are free.
+  Fixture f;
+  EXPECT_EQ(f.geometry.self_enabled.size(), 35u);
+  const WorldState free{{{f.arms[0].park, false, 0}, {f.arms[1].park, false, 0}}, {0, 0, 0}};
+  EXPECT_FALSE(f.checker.check(free));
+  EXPECT_FALSE(f.checker.check(f.at_start()));
+  std::size_t within_one_arm = 0;
+  for (const Eigen::VectorXd& q : spread_configurations(f.arms[0].chain, 400, 5)) {
+    WorldState state = free;
+    state.arms[0].q = q;
+    const std::optional<Contact> contact = f.checker.check(state);
+    if (contact && contact->first.rfind("left.", 0) == 0 && contact->second.rfind("left.", 0) == 0) ++within_one_arm;
+  }
+  EXPECT_GT(within_one_arm, 0u);
+}
+
+TEST(Collision, ASelfPairNamingAnUnknownShapeIsAnError) {
+  Fixture f;
+  CollisionGeometry geometry = f.geometry;
+  geometry.self_enabled.emplace_back("hand", "elbow_pad");
+  EXPECT_THROW(CollisionChecker(geometry, f.arms, f.scene, f.object), RobotModelError);
+}
+
+}  // namespace
+}  // namespace artiplan::robot

@@ -122,12 +122,12 @@ int main(int argc, char** argv) {
               0.65};
     cases.push_back(demo);
   }
-  // Generated: three 20 cm links with j1 0.45 m in front of the robot and 0.3 m to its right (the default table
-  // frame is 0.65 m ahead), kept in a workspace where both arms work (0.35-0.85 m ahead, 0.45 m to either side);
-  // start and goal drawn at random among the configurations that lie flat inside it.
+  // Generated: three 20 cm links with j1 0.4 m in front of the robot, centred (the default table frame is 0.65 m
+  // ahead), kept on the table 0.2-0.9 m ahead and up to 0.6 m to either side; start and goal drawn at random among
+  // the configurations that lie flat there.
   robot::Scene front;
-  const articulated::ArticulatedObject three{{0.2, 0.2, 0.2}, {-0.2, -0.3, 90}};
-  const double min_x = -0.3, max_x = 0.2, min_y = -0.45, max_y = 0.45;
+  const articulated::ArticulatedObject three{{0.2, 0.2, 0.2}, {-0.25, -0.05, 0}};
+  const double min_x = -0.45, max_x = 0.25, min_y = -0.6, max_y = 0.6;
   std::mt19937_64 random(7);
   const auto lies_flat = [&](const std::vector<int>& steps) {
     std::vector<double> absolute;

@@ -1,7 +1,8 @@
 #pragma once
 // The collision model of a two-armed robot at the table: each arm's links and its gripper (fingers open or
 // closed) as primitive shapes, the robot's body (torso, pedestal, head), the table top, and the object's links as
-// boxes. Checked with FCL (inside the module) for the pairs arm–arm, arm–body, arm–table and arm–object; the
+// boxes. Checked with FCL (inside the module) for the pairs arm–arm, arm–body, arm–table, arm–object and, within
+// one arm, the non-adjacent pairs the geometry enables (self-collision); the
 // fingers of a gripper closed on a link are exempt against that link only. The geometry is read from a JSON file
 // (robots/baxter_collision.json; schema in docs/robot.md).
 
@@ -44,6 +45,9 @@ struct CollisionGeometry {
   std::map<std::string, std::vector<CollisionShape>> fingertips;  ///< per arm name, added to `arm`
   /// Pairs (shape of the first arm, shape of the second) never checked: neighbours at the shoulders.
   std::vector<std::pair<std::string, std::string>> arm_arm_disabled;
+  /// Pairs of shapes of one arm checked against each other (the SRDF's enabled self-collision pairs: links that are
+  /// not neighbours); every other pair within an arm is not checked.
+  std::vector<std::pair<std::string, std::string>> self_enabled;
   std::vector<CollisionShape> body;  ///< in the robot's base frame
 };
 
