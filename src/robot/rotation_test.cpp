@@ -65,7 +65,7 @@ const RotationTest::Candidates& RotationTest::candidates(const std::vector<doubl
   };
   articulated::DecodedStep step;
   step.rotation = rotation;
-  step.action.name = rotation.direction > 0 ? "increase-angle" : "decrease-angle";
+  step.action.action = rotation.direction > 0 ? "increase-angle" : "decrease-angle";
   step.absolute_after = articulated::apply_rotation(before, rotation);
   const TargetsResult planned = plan_targets(arms_, scene_, object_, before, {step}, options);
   if (result.feasible.empty() && !planned.infeasible.empty()) result.reason = planned.infeasible.front().describe();

@@ -79,9 +79,8 @@ TEST(ArmPruner, EveryPlanOfGeneratedScenesIsExecutedWithoutCollisions) {
     }
     ++solved;
     ASSERT_TRUE(planner.validate(outcome.plan).valid);
-    std::vector<articulated::ActionCall> calls;
-    for (const plan::PlanStep& step : outcome.plan) calls.push_back({step.action, step.arguments});
-    const std::vector<articulated::DecodedStep> steps = articulated::decode_plan(codec.decoded(initial, goal), calls);
+    const std::vector<articulated::DecodedStep> steps =
+        articulated::decode_plan(codec.decoded(initial, goal), outcome.plan);
     const robot::MotionResult motions =
         robot::plan_motions(robot.arms, robot.scene, robot.geometry, kObject, degrees(initial), steps);
     ASSERT_TRUE(motions.ok()) << motions.describe_failures();
