@@ -7,6 +7,7 @@
 #include "search/best_first.hpp"
 #include "search/engines.hpp"
 #include "search/evaluators.hpp"
+#include "search/plan_neighbourhood.hpp"
 
 namespace artiplan::search::detail {
 
@@ -435,9 +436,8 @@ constexpr double small_state_space = 1 << 15;
 constexpr std::size_t stage_memory_bytes = std::size_t{16} << 20;
 constexpr std::size_t max_stage_states = 100'000;
 
-}  // namespace
-
-Outcome run_agenda(const EngineInput& in) {
+/// The agenda's plan: its stages one after the other.
+Outcome staged_plan(const EngineInput& in) {
   const CompiledTask& t = in.task;
   const std::vector<std::vector<Condition>>& stages = in.context.goal_agenda();
   const MovedVariables moved = moved_variables(t);
@@ -494,6 +494,21 @@ Outcome run_agenda(const EngineInput& in) {
   }
   total.cost = plan_cost(t, total.plan);
   return total;
+}
+
+// Work for the improvement of the agenda's plan: about 0.1 s of successor computations on the articulated
+// models; a task whose first round alone would need more keeps the agenda's plan.
+constexpr ImprovementBudget agenda_improvement{1'000'000, 2};
+
+}  // namespace
+
+Outcome run_agenda(const EngineInput& in) {
+  Outcome outcome = staged_plan(in);
+  // In anytime mode the improvement comes after the first plan has been reported (run_anytime).
+  if (outcome.status != Status::solved || in.options.anytime) return outcome;
+  // A limit reached while improving leaves the plan found so far, which is valid.
+  improve_plan(in, outcome.plan, outcome.cost, agenda_improvement);
+  return outcome;
 }
 
 }  // namespace artiplan::search::detail

@@ -1,9 +1,11 @@
 // The engines built on LamaSearch: `lama` (its first, greedy iteration) and the anytime restarts.
 
+#include <limits>
 #include <memory>
 
 #include "search/engines.hpp"
 #include "search/lama.hpp"
+#include "search/plan_neighbourhood.hpp"
 
 namespace artiplan::search::detail {
 
@@ -55,6 +57,13 @@ Outcome run_anytime(const EngineInput& in, Outcome first) {
     }
     return next.status != Status::time_limit && next.status != Status::memory_limit;
   };
+  // First the neighbourhood of the plan (plan_neighbourhood.hpp), widened while it pays, for at most half the
+  // time left: it repairs detours that the restarts below may not find again.
+  ImprovementBudget neighbourhood{std::numeric_limits<std::uint64_t>::max(), 8, in.guard.remaining() / 2};
+  if (improve_plan(in, best.plan, best.cost, neighbourhood, [&] {
+        if (observer != nullptr) observer->on_plan(best.plan, best.cost);
+      }))
+    return best;
   // LAMA's restarts: lazy weighted A* with falling weights, each bounded by the best cost so far and reopening
   // states reached more cheaply; a bound keeps every later plan strictly cheaper.
   bool go_on = true;
