@@ -17,8 +17,9 @@ bool GreedyEvaluator::evaluate(const Word* state, const Word* /*parent*/, std::i
 bool AStarEvaluator::evaluate(const Word* state, const Word* /*parent*/, std::int64_t g, Key& key) {
   collect_true_facts(task_, state, facts_);
   const std::int64_t h = heuristic_.evaluate(facts_);
-  if (h == Heuristic::dead_end) return false;
-  const std::int64_t weighted = weight_ == 1.0 ? h : static_cast<std::int64_t>(std::llround(weight_ * static_cast<double>(h)));
+  if (h == Heuristic::dead_end || g + h >= prune_at_) return false;
+  const std::int64_t weighted =
+      weight_ == 1.0 ? h : static_cast<std::int64_t>(std::llround(weight_ * static_cast<double>(h)));
   key = {g + weighted, h, 0};
   return true;
 }
@@ -48,7 +49,8 @@ bool AgendaEvaluator::evaluate(const Word* state, const Word* /*parent*/, std::i
     ++progress;
   }
   const std::int64_t left = static_cast<std::int64_t>(stages_.size() - progress);
-  const std::uint64_t partition = (static_cast<std::uint64_t>(progress) << 32) | static_cast<std::uint64_t>(unmet_in_next);
+  const std::uint64_t partition =
+      (static_cast<std::uint64_t>(progress) << 32) | static_cast<std::uint64_t>(unmet_in_next);
   key = {left, novelty_.evaluate(partition, state), static_cast<std::int64_t>(task_.unsatisfied_goals(state))};
   return true;
 }

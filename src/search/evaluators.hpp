@@ -2,6 +2,7 @@
 // The keys that turn the one best-first loop into different engines.
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -27,14 +28,18 @@ class GreedyEvaluator final : public NodeEvaluator {
 /// A* and weighted A*: key (g + w·h, h); the loop appends g.
 class AStarEvaluator final : public NodeEvaluator {
  public:
-  AStarEvaluator(const CompiledTask& task, Heuristic& heuristic, double weight)
-      : task_(task), heuristic_(heuristic), weight_(weight) {}
+  /// With an admissible heuristic and weight 1, `prune_at` drops states whose f = g + h reaches it: no plan
+  /// through them is cheaper than the bound.
+  AStarEvaluator(const CompiledTask& task, Heuristic& heuristic, double weight,
+                 std::int64_t prune_at = std::numeric_limits<std::int64_t>::max())
+      : task_(task), heuristic_(heuristic), weight_(weight), prune_at_(prune_at) {}
   bool evaluate(const Word* state, const Word* parent, std::int64_t g, Key& key) override;
 
  private:
   const CompiledTask& task_;
   Heuristic& heuristic_;
   double weight_;
+  std::int64_t prune_at_;
   std::vector<task::FactId> facts_;
 };
 

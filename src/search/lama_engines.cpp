@@ -1,10 +1,10 @@
 // The engines built on LamaSearch: `lama` (its first, greedy iteration) and the anytime restarts.
 
-#include <limits>
 #include <memory>
 
 #include "search/engines.hpp"
 #include "search/lama.hpp"
+#include "search/optimal/astar_scp.hpp"
 #include "search/plan_neighbourhood.hpp"
 
 namespace artiplan::search::detail {
@@ -44,10 +44,6 @@ Outcome run_anytime(const EngineInput& in, Outcome first) {
   Outcome best = std::move(first);
   Observer* observer = in.options.observer;
   if (observer != nullptr) observer->on_plan(best.plan, best.cost);
-  const bool unit_costs = !in.task.task.has_action_costs();
-  std::unique_ptr<Heuristic> ff = ff_for(in, unit_costs);
-  const landmarks::LandmarkGraph& graph = in.context.landmark_graph(in.guard.interrupt());
-  landmarks::LandmarkCount count(in.task, graph, unit_costs);
   auto improve = [&](Outcome next) {
     if (next.status == Status::solved && next.cost < best.cost) {
       next.engine = best.engine;
@@ -57,13 +53,34 @@ Outcome run_anytime(const EngineInput& in, Outcome first) {
     }
     return next.status != Status::time_limit && next.status != Status::memory_limit;
   };
-  // First the neighbourhood of the plan (plan_neighbourhood.hpp), widened while it pays, for at most half the
-  // time left: it repairs detours that the restarts below may not find again.
-  ImprovementBudget neighbourhood{std::numeric_limits<std::uint64_t>::max(), 8, in.guard.remaining() / 2};
+  // First the neighbourhood of the plan (plan_neighbourhood.hpp), widened while it pays, for at most a quarter of
+  // the time left: it repairs detours cheaply; the searches below get the rest.
+  ImprovementBudget neighbourhood{20'000'000, 4, in.guard.remaining() / 4};
   if (improve_plan(in, best.plan, best.cost, neighbourhood, [&] {
         if (observer != nullptr) observer->on_plan(best.plan, best.cost);
       }))
     return best;
+  // On tasks with conditional effects, A* with astar-scp's pattern databases, bounded by the best cost, for half
+  // the time left: its heuristic keeps the conditional effects that LM-cut's relaxation drops, and a run that
+  // ends within its share either finds an optimal plan or proves the best one optimal.
+  if ((!in.task.effects.empty() || !in.task.shifts.empty()) && in.guard.remaining() > 0) {
+    Limits share = in.options.limits;
+    share.time_seconds = in.guard.remaining() / 2;
+    LimitGuard guard(share, observer, in.guard.statistics());
+    guard.retained_bytes = in.guard.retained_bytes;
+    const EngineInput bounded{in.task, in.generator, in.options, guard, in.context};
+    Outcome last = run_astar_scp(bounded, best.cost);
+    const bool optimal = last.status == Status::solved || last.status == Status::unsolvable;
+    improve(std::move(last));
+    if (optimal) {
+      in.guard.message("anytime: no plan cheaper than " + std::to_string(best.cost) + " exists (proven optimal)");
+      return best;
+    }
+  }
+  const bool unit_costs = !in.task.task.has_action_costs();
+  std::unique_ptr<Heuristic> ff = ff_for(in, unit_costs);
+  const landmarks::LandmarkGraph& graph = in.context.landmark_graph(in.guard.interrupt());
+  landmarks::LandmarkCount count(in.task, graph, unit_costs);
   // LAMA's restarts: lazy weighted A* with falling weights, each bounded by the best cost so far and reopening
   // states reached more cheaply; a bound keeps every later plan strictly cheaper.
   bool go_on = true;

@@ -73,5 +73,45 @@ TEST(AgendaQuality, AsShortAsBreadthFirstSearchWhereUpstreamRotationsHelp) {
   EXPECT_TRUE(any_improved);  // the improvement pass, not the stages alone, made these plans optimal
 }
 
+class PlanReports final : public search::Observer {
+ public:
+  void on_plan(const std::vector<task::OperatorId>& /*plan*/, std::int64_t cost) override { costs.push_back(cost); }
+  void on_message(const std::string& text) override {
+    proven = proven || text.find("proven optimal") != std::string::npos;
+  }
+  std::vector<std::int64_t> costs;
+  bool proven = false;
+};
+
+TEST(AgendaQuality, AnytimeReportsEachBetterPlanAndProvesTheLast) {
+  GeneratorOptions options;
+  options.variant = Variant::authors;
+  options.joints = 6;
+  options.granularity_deg = 60;
+  options.seed = 2;
+  options.initial = InitialShape::random;
+  const ProblemSpec spec = generate_spec(options);
+  const pddl::Problem problem =
+      pddl::load_problem_string(encode_problem(Variant::authors, spec), domain(Variant::authors), "<generated>");
+  const task::Task task = task::ground(domain(Variant::authors), problem);
+  PlanReports reports;
+  search::SearchOptions agenda;
+  agenda.engine = "agenda";
+  agenda.anytime = true;
+  agenda.limits.time_seconds = 30;
+  agenda.observer = &reports;
+  const search::SearchResult result = search::solve(task, agenda);
+  ASSERT_EQ(result.status, search::Status::solved) << result.message;
+  ASSERT_GE(reports.costs.size(), 2u);  // the agenda's plan, then at least one better one
+  for (std::size_t i = 1; i < reports.costs.size(); ++i) EXPECT_LT(reports.costs[i], reports.costs[i - 1]);
+  EXPECT_EQ(reports.costs.back(), result.cost);
+  search::SearchOptions bfs;
+  bfs.engine = "bfs";
+  const search::SearchResult optimum = search::solve(task, bfs);
+  ASSERT_EQ(optimum.status, search::Status::solved);
+  EXPECT_EQ(result.cost, optimum.cost);
+  EXPECT_TRUE(reports.proven);
+}
+
 }  // namespace
 }  // namespace artiplan::articulated

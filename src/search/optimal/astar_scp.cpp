@@ -8,7 +8,7 @@
 
 namespace artiplan::search::detail {
 
-Outcome run_astar_scp(const EngineInput& in) {
+Outcome run_astar_scp(const EngineInput& in, std::int64_t cost_bound) {
   optimal::ScpOptions options;
   if (in.options.limits.memory_mib > 0) {
     // A quarter of the memory limit for the transitions held while building (12 bytes each, with slack).
@@ -26,9 +26,10 @@ Outcome run_astar_scp(const EngineInput& in) {
   }
   in.guard.message("astar-scp: " + heuristic.summary().describe());
   in.guard.retained_bytes += heuristic.memory_bytes();
-  AStarEvaluator evaluator(in.task, heuristic, 1.0);
+  AStarEvaluator evaluator(in.task, heuristic, 1.0, cost_bound);
   BestFirstConfig config;
   config.reopen = true;
+  config.cost_bound = cost_bound;
   BestFirstSearch search(in.task, in.generator, in.options, in.guard, evaluator, config);
   Outcome outcome = search.run();
   in.guard.retained_bytes -= heuristic.memory_bytes();
