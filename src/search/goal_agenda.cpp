@@ -498,7 +498,7 @@ Outcome staged_plan(const EngineInput& in) {
 
 // Work for the improvement of the agenda's plan: about 0.1 s of successor computations on the articulated
 // models; a task whose first round alone would need more keeps the agenda's plan.
-constexpr ImprovementBudget agenda_improvement{1'000'000, 2};
+constexpr ImprovementBudget agenda_improvement{1'000'000, 3};
 
 }  // namespace
 
