@@ -38,12 +38,23 @@ class NeighbourhoodSearch final : public SearchBase {
     const StateId root = add_root(scratch_.data());
     if (root == no_state) return Result::no_better;
     std::vector<StateId> frontier{root};
+    // Per state of the plan, the cost at which the plan reaches it last and the steps that follow from there.
+    std::vector<std::int64_t> plan_g{0};
+    std::vector<std::uint32_t> plan_rest{0};
     StateId state = root;
-    for (std::uint32_t op : plan) {
+    std::int64_t reached_g = 0;
+    for (std::uint32_t i = 0; i < plan.size(); ++i) {
       bool is_new = false;
-      const StateId next = generate(state, op, is_new);
+      const StateId next = generate(state, plan[i], is_new);
       if (next == no_state) return Result::no_better;  // the pruner rejects a state of the plan: leave it be
       if (is_new) frontier.push_back(next);
+      reached_g += op_cost(plan[i]);
+      if (next >= plan_g.size()) {
+        plan_g.resize(next + 1, -1);
+        plan_rest.resize(next + 1, 0);
+      }
+      plan_g[next] = reached_g;
+      plan_rest[next] = i + 1;
       state = next;
     }
     work.layer_sizes.assign(1, frontier.size());
@@ -70,7 +81,8 @@ class NeighbourhoodSearch final : public SearchBase {
       frontier.swap(next_frontier);
     }
 
-    // The cheapest path through it (Dijkstra), only along paths cheaper than the plan.
+    // The cheapest paths through it (Dijkstra), only along paths cheaper than the plan, until one reaches a goal or
+    // a state of the plan more cheaply than the plan does (a shortcut: the plan's remaining steps follow).
     std::vector<std::int64_t> best(registry_.size(), std::numeric_limits<std::int64_t>::max());
     using Item = std::pair<std::int64_t, StateId>;
     std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
@@ -80,9 +92,11 @@ class NeighbourhoodSearch final : public SearchBase {
       const auto [g, x] = open.top();
       open.pop();
       if (g != best[x]) continue;
-      if (task_.is_goal(registry_.get(x))) {
-        better = extract_plan(x);
-        return Result::improved;  // g < cost: nothing at or above the plan's cost is queued
+      const bool shortcut = x < plan_g.size() && plan_g[x] > g;
+      if (shortcut || task_.is_goal(registry_.get(x))) {
+        better = extract_plan(x);  // g < cost: nothing at or above the plan's cost is queued
+        if (shortcut) better.insert(better.end(), plan.begin() + plan_rest[x], plan.end());
+        return Result::improved;
       }
       if (auto limit = guard_.check([&] { return base_memory_bytes() + best.capacity() * 8; })) {
         limit_ = limit;
