@@ -496,9 +496,10 @@ Outcome staged_plan(const EngineInput& in) {
   return total;
 }
 
-// Work for the improvement of the agenda's plan: about 0.1 s of successor computations on the articulated
-// models; a task whose first round alone would need more keeps the agenda's plan.
-constexpr ImprovementBudget agenda_improvement{1'000'000, 3};
+// Work for the improvement of the agenda's plan: at most 10^6 successor computations (about 0.03 s of CPU on the
+// articulated models), 3 steps only after a gain at 1 or 2; a task whose first round alone would need more keeps
+// the agenda's plan.
+constexpr ImprovementBudget agenda_improvement{1'000'000, 3, std::numeric_limits<double>::infinity(), 2};
 
 }  // namespace
 

@@ -160,6 +160,7 @@ std::optional<Status> improve_plan(const EngineInput& in, std::vector<std::uint3
   int distance = 1;
   double estimate = first_round_estimate(in, plan.size());
   std::vector<std::uint32_t> better;
+  bool gained = false;
   auto fits_in_time = [&] {
     if (deadline == Clock::time_point::max() || done == 0) return true;
     const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
@@ -181,9 +182,11 @@ std::optional<Status> improve_plan(const EngineInput& in, std::vector<std::uint3
       plan.swap(better);
       cost = better_cost;
       if (on_better) on_better();
+      gained = true;
       estimate = static_cast<double>(work.generated);  // the same distance again, around the new plan
       continue;
     }
+    if (!gained && distance >= budget.max_distance_without_gain) break;
     ++distance;
     estimate = wider_round_estimate(work);
   }

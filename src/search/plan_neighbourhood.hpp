@@ -23,6 +23,9 @@ struct ImprovementBudget {
   /// Wall-clock seconds for all rounds: a round predicted (from the rate of the earlier ones) to end later is not
   /// started, and one that runs over stops.
   double max_seconds = std::numeric_limits<double>::infinity();
+  /// Distances beyond this one only once a round has found a better plan: a plan that no neighbourhood this
+  /// narrow improves is taken to be good, which saves the wider rounds' cost.
+  int max_distance_without_gain = std::numeric_limits<int>::max();
 };
 
 /// Replaces `plan` (of cost `cost`) by cheaper plans while the budget and the limits allow; calls `on_better`
