@@ -63,6 +63,21 @@ CompiledTask::CompiledTask(const task::Task& t) : task(t) {
   std::vector<Condition> scratch;
   std::vector<bool> blocked(num_vars, false);
   std::vector<std::uint32_t> blocked_list;
+  std::vector<std::uint32_t> table_of_map(task.num_value_maps(), UINT32_MAX);  // offset into shift_table
+  std::vector<std::uint32_t> changes_of_map(task.num_value_maps(), 0);       // values it changes
+  for (task::ValueMapId m = 0; m < task.num_value_maps(); ++m) {
+    const std::span<const std::uint32_t> to = task.value_map(m);
+    for (std::uint32_t a = 0; a < to.size(); ++a) changes_of_map[m] += to[a] != a ? 1U : 0U;
+  }
+  std::map<const task::ValueMapEffect*, Range> shared_shifts;  // by the task's list: operators that share it
+  auto table_offset = [&](task::ValueMapId m) {
+    if (table_of_map[m] == UINT32_MAX) {
+      table_of_map[m] = to_u32(shift_table.size());
+      const std::span<const std::uint32_t> to = task.value_map(m);
+      shift_table.insert(shift_table.end(), to.begin(), to.end());
+    }
+    return table_of_map[m];
+  };
   for (task::OperatorId o = 0; o < task.num_operators(); ++o) {
     const task::OperatorView view = task.op(o);
     CompiledOperator& op = operators[o];
@@ -102,7 +117,7 @@ CompiledTask::CompiledTask(const task::Task& t) : task(t) {
     for (task::FactId f : view.del) block(f);
     std::map<std::uint32_t, std::vector<task::EffectId>> candidates;  // ordered: deterministic layout
     std::vector<task::EffectId> general;
-    for (task::EffectId e = view.first_effect; e < view.first_effect + view.num_effects; ++e) {
+    auto classify = [&](task::EffectId e) {
       const task::ConditionalEffectView effect = task.effect(e);
       bool candidate = false;
       if (effect.condition.size() == 1 && effect.add.size() == 1 && effect.del.size() == 1) {
@@ -117,30 +132,68 @@ CompiledTask::CompiledTask(const task::Task& t) : task(t) {
         for (task::FactId f : effect.add) block(f);
         for (task::FactId f : effect.del) block(f);
       }
+    };
+    for (task::EffectId e = view.first_effect; e < view.first_effect + view.num_explicit_effects; ++e) classify(e);
+
+    // A value map is a shift as it stands when nothing else of the operator writes its variable; otherwise it
+    // goes through the path above as the conditional effects it stands for.
+    const std::span<const task::ValueMapEffect> maps = view.value_maps;
+    bool all_native = true;
+    std::vector<std::uint32_t> expanded_vars;
+    for (std::size_t i = 0; i < maps.size(); ++i) {
+      const std::uint32_t var = maps[i].variable;
+      const bool repeated = (i > 0 && maps[i - 1].variable == var) || (i + 1 < maps.size() && maps[i + 1].variable == var);
+      if (repeated || blocked[var] || candidates.count(var) != 0) expanded_vars.push_back(var);
     }
-    op.shifts.begin = to_u32(shifts.size());
-    for (auto& [var, list] : candidates) {
-      std::vector<std::uint32_t> table(domain_size[var]);
-      std::vector<bool> mapped(domain_size[var], false);
-      bool ok = !blocked[var];
-      for (std::uint32_t v = 0; v < table.size(); ++v) table[v] = v;
-      for (task::EffectId e : list) {
-        const task::ConditionalEffectView effect = task.effect(e);
-        const std::uint32_t from = task.fact(effect.del[0]).value;
-        if (mapped[from]) ok = false;  // two effects for one value: leave them to the general path
-        mapped[from] = true;
-        table[from] = task.fact(effect.add[0]).value;
-      }
-      if (!ok) {
-        general.insert(general.end(), list.begin(), list.end());
-        continue;
-      }
-      shifts.push_back({var, to_u32(shift_table.size())});
-      shift_table.insert(shift_table.end(), table.begin(), table.end());
+    if (!expanded_vars.empty()) {
+      all_native = false;
+      std::sort(expanded_vars.begin(), expanded_vars.end());
+      for (task::EffectId e = view.first_effect + view.num_explicit_effects; e < view.first_effect + view.num_effects;
+           ++e)
+        if (std::binary_search(expanded_vars.begin(), expanded_vars.end(), task.fact(task.effect(e).del[0]).variable))
+          classify(e);
+    }
+    auto native = [&](std::uint32_t var) {
+      return all_native || !std::binary_search(expanded_vars.begin(), expanded_vars.end(), var);
+    };
+    // Operators with one list of maps and nothing else to shift share one range of shifts.
+    const bool shareable = candidates.empty() && !maps.empty() && all_native;
+    const auto found = shareable ? shared_shifts.find(maps.data()) : shared_shifts.end();
+    for (const task::ValueMapEffect& m : maps) {
+      if (!native(m.variable)) continue;
       ++num_shift_groups;
-      num_shifted_effects += list.size();
+      num_shifted_effects += changes_of_map[m.map];
     }
-    op.shifts.end = to_u32(shifts.size());
+    if (found != shared_shifts.end()) {
+      op.shifts = found->second;
+    } else {
+      op.shifts.begin = to_u32(shifts.size());
+      for (const task::ValueMapEffect& m : maps)
+        if (native(m.variable)) shifts.push_back({m.variable, table_offset(m.map)});
+      for (auto& [var, list] : candidates) {
+        std::vector<std::uint32_t> table(domain_size[var]);
+        std::vector<bool> mapped(domain_size[var], false);
+        bool ok = !blocked[var];
+        for (std::uint32_t v = 0; v < table.size(); ++v) table[v] = v;
+        for (task::EffectId e : list) {
+          const task::ConditionalEffectView effect = task.effect(e);
+          const std::uint32_t from = task.fact(effect.del[0]).value;
+          if (mapped[from]) ok = false;  // two effects for one value: leave them to the general path
+          mapped[from] = true;
+          table[from] = task.fact(effect.add[0]).value;
+        }
+        if (!ok) {
+          general.insert(general.end(), list.begin(), list.end());
+          continue;
+        }
+        shifts.push_back({var, to_u32(shift_table.size())});
+        shift_table.insert(shift_table.end(), table.begin(), table.end());
+        ++num_shift_groups;
+        num_shifted_effects += list.size();
+      }
+      op.shifts.end = to_u32(shifts.size());
+      if (shareable) shared_shifts.emplace(maps.data(), op.shifts);
+    }
 
     std::sort(general.begin(), general.end());
     op.effects.begin = to_u32(effects.size());

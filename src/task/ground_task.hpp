@@ -25,7 +25,14 @@ struct GroundTask {
     std::uint32_t add_begin, add_end;
     std::uint32_t del_begin, del_end;
     std::uint32_t effects_begin, effects_end;
+    std::uint32_t maps_begin, maps_end;  // into map_lists; operators with equal lists share one range
     std::int64_t cost;
+  };
+  /// One conditional effect per pair (from, to): "when from: delete from, add to". The pairs of one map are
+  /// the instances of one atom family (the atoms that differ only in the shifted arguments), at most one
+  /// pair per `from`, and from != to. Grounded once per lifted effect and binding, shared by operators.
+  struct FactMap {
+    std::uint32_t pairs_begin, pairs_end;  // into map_pairs
   };
   struct Axiom {
     std::uint32_t body_begin, body_end;
@@ -40,6 +47,9 @@ struct GroundTask {
   std::vector<Effect> effects;
   std::vector<Operator> operators;
   std::vector<Axiom> axioms;
+  std::vector<std::pair<FactId, FactId>> map_pairs;
+  std::vector<FactMap> fact_maps;
+  std::vector<std::uint32_t> map_lists;  // fact map ids, sorted within each operator's range
   std::vector<FactId> initial;
   std::vector<Literal> goal;
   bool goal_impossible = false;

@@ -2,7 +2,9 @@
 
 #include "artiplan/task/grounder.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <unordered_map>
 
 #include "task/ground_task.hpp"
 #include "task/mutex.hpp"
@@ -25,6 +27,72 @@ std::string atom_name(const detail::LiftedTask& lifted, const detail::AtomTable&
   return name + ")";
 }
 
+/// The value maps of the grounded task's fact maps: a fact map whose facts all lie in one variable is one
+/// table on it; any other (or a second map on one variable in an operator) stays conditional effects.
+struct ValueMaps {
+  struct List {
+    std::vector<ValueMapEffect> entries;                  // sorted by variable
+    std::vector<std::pair<FactId, FactId>> expanded;      // pairs left as conditional effects
+  };
+  std::unordered_map<std::uint32_t, List> lists;  // by the first index of the operator's range of map_lists
+};
+
+ValueMaps value_maps(const detail::GroundTask& g, const std::vector<detail::MutexGroup>& groups, TaskBuilder& b) {
+  constexpr std::uint32_t none = UINT32_MAX;
+  std::vector<std::uint32_t> group_of(g.fact_atom.size(), none), value_of(g.fact_atom.size(), 0);
+  for (std::uint32_t v = 0; v < groups.size(); ++v)
+    for (std::uint32_t i = 0; i < groups[v].facts.size(); ++i) {
+      group_of[groups[v].facts[i]] = v;
+      value_of[groups[v].facts[i]] = i;
+    }
+  std::vector<ValueMapEffect> of_map(g.fact_maps.size(), ValueMapEffect{none, none});
+  std::vector<std::uint32_t> table;
+  for (std::uint32_t m = 0; m < g.fact_maps.size(); ++m) {
+    const detail::GroundTask::FactMap& map = g.fact_maps[m];
+    const std::uint32_t v = group_of[g.map_pairs[map.pairs_begin].first];
+    if (v == none) continue;
+    const detail::MutexGroup& group = groups[v];
+    table.resize(group.facts.size() + (group.has_none_value ? 1 : 0));
+    for (std::uint32_t a = 0; a < table.size(); ++a) table[a] = a;
+    bool one_variable = true;
+    for (std::uint32_t k = map.pairs_begin; k < map.pairs_end && one_variable; ++k) {
+      const auto [from, to] = g.map_pairs[k];
+      one_variable = group_of[from] == v && group_of[to] == v;
+      table[value_of[from]] = value_of[to];
+    }
+    if (one_variable) of_map[m] = ValueMapEffect{v, b.add_value_map(table)};
+  }
+  ValueMaps out;
+  for (const detail::GroundTask::Operator& op : g.operators) {
+    if (op.maps_begin == op.maps_end) continue;
+    auto [it, fresh] = out.lists.try_emplace(op.maps_begin);
+    if (!fresh) continue;
+    std::vector<std::pair<ValueMapEffect, std::uint32_t>> entries;  // (entry, fact map)
+    auto expand = [&](std::uint32_t m) {
+      for (std::uint32_t k = g.fact_maps[m].pairs_begin; k < g.fact_maps[m].pairs_end; ++k)
+        it->second.expanded.push_back(g.map_pairs[k]);
+    };
+    for (std::uint32_t k = op.maps_begin; k < op.maps_end; ++k) {
+      const std::uint32_t m = g.map_lists[k];
+      if (of_map[m].variable == none)
+        expand(m);
+      else
+        entries.emplace_back(of_map[m], m);
+    }
+    std::sort(entries.begin(), entries.end(),
+              [](const auto& x, const auto& y) { return x.first.variable < y.first.variable; });
+    for (std::size_t k = 0; k < entries.size(); ++k) {
+      const bool shared = (k > 0 && entries[k - 1].first.variable == entries[k].first.variable) ||
+                          (k + 1 < entries.size() && entries[k + 1].first.variable == entries[k].first.variable);
+      if (shared)
+        expand(entries[k].second);
+      else
+        it->second.entries.push_back(entries[k].first);
+    }
+  }
+  return out;
+}
+
 Task build_task(const detail::LiftedTask& lifted, const detail::AtomTable& table, const detail::GroundTask& g,
                 const std::vector<detail::MutexGroup>& groups) {
   TaskBuilder b;
@@ -37,6 +105,7 @@ Task build_task(const detail::LiftedTask& lifted, const detail::AtomTable& table
                g.fact_derived[f]);
   }
   for (const detail::MutexGroup& group : groups) b.add_variable(group.name, group.facts, group.has_none_value);
+  const ValueMaps maps = value_maps(g, groups, b);
 
   for (const detail::GroundTask::Operator& op : g.operators) {
     const detail::LiftedAction& action = lifted.actions[op.action];
@@ -55,6 +124,13 @@ Task build_task(const detail::LiftedTask& lifted, const detail::AtomTable& table
                                lists.subspan(eff.add_begin, eff.add_end - eff.add_begin),
                                lists.subspan(eff.del_begin, eff.del_end - eff.del_begin));
     }
+    if (op.maps_begin == op.maps_end) continue;
+    const ValueMaps::List& list = maps.lists.at(op.maps_begin);
+    for (const auto& [from, to] : list.expanded) {
+      const Literal condition{from, true};
+      b.add_conditional_effect({&condition, 1}, {&to, 1}, {&from, 1});
+    }
+    b.set_value_maps(list.entries);
   }
   for (const detail::GroundTask::Axiom& a : g.axioms) {
     const std::span<const Literal> literals(g.literals);

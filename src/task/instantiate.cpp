@@ -142,6 +142,37 @@ class Instantiator {
     }
   }
 
+  /// Whether the effect reads "for every binding, when p(..x..) holds: delete it, add p(..y..)" where p(..x..)
+  /// is its only fluent condition and x, y are effect variables in the positions where the two atoms differ
+  /// (y nowhere else in p(..x..)). Its ground instances are then a map on the facts of p (GroundTask::FactMap),
+  /// whatever the static conditions that relate x and y.
+  [[nodiscard]] bool is_shift(const LiftedEffect& e) const {
+    if (e.variables.empty() || e.add.size() != 1 || e.del.size() != 1) return false;
+    const LiftedLiteral* fluent = nullptr;
+    for (const LiftedLiteral& l : e.condition) {
+      if (!is_dynamic(l.atom.predicate)) continue;
+      if (fluent != nullptr || !l.positive || lifted_.predicates[l.atom.predicate].kind != PredicateKind::fluent)
+        return false;
+      fluent = &l;
+    }
+    if (fluent == nullptr) return false;
+    const LiftedAtom& from = fluent->atom;
+    const LiftedAtom& to = e.add[0];
+    if (!(e.del[0] == from) || to.predicate != from.predicate) return false;
+    auto effect_variable = [&](Term t) {
+      return !is_constant(t) && std::find(e.variables.begin(), e.variables.end(), static_cast<std::uint32_t>(t)) !=
+                                    e.variables.end();
+    };
+    bool differs = false;
+    for (std::size_t i = 0; i < from.args.size(); ++i) {
+      if (from.args[i] == to.args[i]) continue;
+      if (!effect_variable(from.args[i]) || !effect_variable(to.args[i])) return false;
+      if (std::find(from.args.begin(), from.args.end(), to.args[i]) != from.args.end()) return false;
+      differs = true;
+    }
+    return differs;
+  }
+
   /// Literals over static predicates and equality are decided by the joins; these are not.
   [[nodiscard]] bool is_dynamic(PredicateId p) const {
     const PredicateKind kind = lifted_.predicates[p].kind;
@@ -193,6 +224,10 @@ class Instantiator {
         }
         std::vector<bool> prebound(num_vars, false);
         for (std::uint32_t v = 0; v < action.num_bound; ++v) prebound[v] = true;
+        if (is_shift(e)) {
+          plan.shift = true;
+          used_action_variables(e, action.num_bound, plan.used);
+        }
         plans.effects.push_back(std::move(plan));
         plans.prebound = prebound;
 
@@ -428,6 +463,8 @@ class Instantiator {
     std::vector<Filter> filters;
     JoinPlan plan;
     std::vector<std::uint32_t> dynamic_literals;  // condition literals over fluent/derived atoms
+    bool shift = false;       // has the shape of a value shift (is_shift)
+    std::vector<Term> used;   // for a shift: the action variables it reads, which its instances depend on
   };
   struct ActionPlans {
     std::vector<bool> prebound;
@@ -493,9 +530,11 @@ class Instantiator {
     for (std::size_t k = 1; k < pre_.size(); ++k)
       if (pre_[k].fact == pre_[k - 1].fact) return drop();  // p and not p
 
+    op_maps_.clear();
     for (std::size_t e = 0; e < action.effects.size(); ++e) {
       const LiftedEffect& effect = action.effects[e];
       const EffectPlan& plan = plans.effects[e];
+      if (plan.shift && add_shift(action_id, static_cast<std::uint32_t>(e), effect, plan, binding)) continue;
       auto found = [&](const std::uint32_t* b) { add_effect_instance(effect, plan, b); };
       datalog_.enumerate(plan.plan, plan.body, plan.filters, binding, found);
     }
@@ -503,6 +542,97 @@ class Instantiator {
   }
 
   void drop() { ++out_.pruned_operators; }
+
+  /// The fact maps of a shift effect under `binding` into op_maps_, grounded once per binding of the action
+  /// variables it reads. False when its instances do not form maps (two targets for one fact, a target that
+  /// is no fact): then it is instantiated effect by effect.
+  bool add_shift(std::uint32_t action_id, std::uint32_t e, const LiftedEffect& effect, const EffectPlan& plan,
+                 std::uint32_t* binding) {
+    shift_key_.assign({action_id, e});
+    for (Term t : plan.used) shift_key_.push_back(binding[t]);
+    auto [it, fresh] = shift_cache_.try_emplace(shift_key_, 0);
+    if (fresh) it->second = ground_shift(effect, plan, binding);
+    const std::int64_t list = it->second;
+    if (list < 0) return false;
+    const std::vector<std::uint32_t>& maps = shift_lists_[static_cast<std::size_t>(list)];
+    op_maps_.insert(op_maps_.end(), maps.begin(), maps.end());
+    return true;
+  }
+
+  /// Index into shift_lists_ of the effect's fact maps, or -1 when they are not maps.
+  std::int64_t ground_shift(const LiftedEffect& effect, const EffectPlan& plan, std::uint32_t* binding) {
+    const LiftedAtom& from = effect.del[0];
+    const LiftedAtom& to = effect.add[0];
+    // (family of the source atom, source fact, target fact); the family is the source's other arguments
+    std::vector<std::pair<std::vector<std::uint32_t>, std::pair<FactId, FactId>>> instances;
+    bool ok = true;
+    auto found = [&](const std::uint32_t* b) {
+      if (!ok) return;
+      const std::uint32_t from_atom = find_atom(from, b);
+      if (from_atom == AtomTable::npos || status_[from_atom] >= always_false) return;  // never holds
+      const std::uint32_t to_atom = find_atom(to, b);
+      if (to_atom == AtomTable::npos || status_[to_atom] >= always_false) {
+        ok = false;
+        return;
+      }
+      if (from_atom == to_atom) return;  // deletes and re-adds the same fact: nothing happens
+      std::vector<std::uint32_t> family;
+      const std::uint32_t* args = table_.args(from_atom);
+      for (std::size_t i = 0; i < from.args.size(); ++i)
+        if (from.args[i] == to.args[i]) family.push_back(args[i]);
+      instances.push_back({std::move(family), {status_[from_atom], status_[to_atom]}});
+    };
+    datalog_.enumerate(plan.plan, plan.body, plan.filters, binding, found);
+    if (!ok) return -1;
+    std::sort(instances.begin(), instances.end());
+    instances.erase(std::unique(instances.begin(), instances.end()), instances.end());
+    std::vector<std::uint32_t> maps;
+    std::vector<std::pair<FactId, FactId>> pairs;
+    for (std::size_t k = 0; k < instances.size();) {
+      pairs.clear();
+      std::size_t end = k;
+      for (; end < instances.size() && instances[end].first == instances[k].first; ++end) {
+        if (!pairs.empty() && pairs.back().first == instances[end].second.first) return -1;  // two targets
+        pairs.push_back(instances[end].second);
+      }
+      maps.push_back(intern_fact_map(pairs));
+      k = end;
+    }
+    std::sort(maps.begin(), maps.end());
+    shift_lists_.push_back(std::move(maps));
+    return static_cast<std::int64_t>(shift_lists_.size() - 1);
+  }
+
+  std::uint32_t intern_fact_map(const std::vector<std::pair<FactId, FactId>>& pairs) {
+    std::vector<std::uint32_t> key;
+    key.reserve(pairs.size() * 2);
+    for (const auto& [a, b] : pairs) key.insert(key.end(), {a, b});
+    auto [it, fresh] = fact_map_ids_.try_emplace(std::move(key), static_cast<std::uint32_t>(out_.fact_maps.size()));
+    if (fresh) {
+      GroundTask::FactMap m{};
+      m.pairs_begin = static_cast<std::uint32_t>(out_.map_pairs.size());
+      out_.map_pairs.insert(out_.map_pairs.end(), pairs.begin(), pairs.end());
+      m.pairs_end = static_cast<std::uint32_t>(out_.map_pairs.size());
+      out_.fact_maps.push_back(m);
+    }
+    return it->second;
+  }
+
+  /// The operator's fact maps as a range of map_lists, equal lists stored once.
+  std::pair<std::uint32_t, std::uint32_t> intern_map_list() {
+    if (op_maps_.empty()) return {0, 0};
+    auto [it, fresh] = map_list_ranges_.try_emplace(op_maps_, static_cast<std::uint32_t>(out_.map_lists.size()));
+    if (fresh) out_.map_lists.insert(out_.map_lists.end(), op_maps_.begin(), op_maps_.end());
+    return {it->second, it->second + static_cast<std::uint32_t>(op_maps_.size())};
+  }
+
+  /// Whether a fact map of the operator being built deletes f (its source facts).
+  bool map_deletes(FactId f) const {
+    for (std::uint32_t m : op_maps_)
+      for (std::uint32_t k = out_.fact_maps[m].pairs_begin; k < out_.fact_maps[m].pairs_end; ++k)
+        if (out_.map_pairs[k].first == f) return true;
+    return false;
+  }
 
   bool in_precondition(Literal l) const { return std::binary_search(pre_.begin(), pre_.end(), l, literal_less); }
 
@@ -546,6 +676,8 @@ class Instantiator {
   void finish_operator(std::uint32_t action_id, std::uint32_t instance, std::int64_t cost) {
     std::sort(uadd_.begin(), uadd_.end());
     uadd_.erase(std::unique(uadd_.begin(), uadd_.end()), uadd_.end());
+    std::sort(op_maps_.begin(), op_maps_.end());
+    op_maps_.erase(std::unique(op_maps_.begin(), op_maps_.end()), op_maps_.end());
     std::sort(udel_.begin(), udel_.end());
     udel_.erase(std::unique(udel_.begin(), udel_.end()), udel_.end());
     auto added = [this](FactId f) { return std::binary_search(uadd_.begin(), uadd_.end(), f); };
@@ -613,9 +745,10 @@ class Instantiator {
       if (std::binary_search(udel_.begin(), udel_.end(), f)) return false;
       for (const TempEffect& c : canonical_)
         if (std::binary_search(effect_facts_.begin() + c.del_begin, effect_facts_.begin() + c.del_end, f)) return false;
-      return true;
+      return !map_deletes(f);
     });
-    if (uadd_.empty() && udel_.empty() && canonical_.empty()) return drop();
+    if (uadd_.empty() && udel_.empty() && canonical_.empty() && op_maps_.empty()) return drop();
+    const auto [maps_begin, maps_end] = intern_map_list();
 
     std::uint64_t hash = mix(0, static_cast<std::uint64_t>(cost));
     hash = mix(hash, action_name_id(action_id));
@@ -625,10 +758,12 @@ class Instantiator {
     hash = mix(hash, 0xde1);
     for (FactId f : udel_) hash = mix(hash, f);
     for (const TempEffect& c : canonical_) hash = mix(hash, c.hash);
+    hash = mix(hash, maps_begin * 2ULL + maps_end);
     if (options_.merge_duplicate_operators) {
       auto& same_hash = seen_operators_[hash];
       for (std::uint32_t other : same_hash) {
-        if (equal_to_stored(other, action_id, cost)) {
+        if (out_.operators[other].maps_begin == maps_begin && out_.operators[other].maps_end == maps_end &&
+            equal_to_stored(other, action_id, cost)) {
           ++out_.duplicate_operators;
           return;
         }
@@ -662,6 +797,8 @@ class Instantiator {
       out_.effects.push_back(e);
     }
     op.effects_end = static_cast<std::uint32_t>(out_.effects.size());
+    op.maps_begin = maps_begin;
+    op.maps_end = maps_end;
     out_.operators.push_back(op);
   }
 
@@ -742,6 +879,13 @@ class Instantiator {
   std::vector<Literal> effect_lits_;
   std::vector<FactId> effect_facts_;
   std::vector<TempEffect> canonical_;
+  std::vector<std::uint32_t> op_maps_;  // fact maps of the operator being built
+  // shift effects: (action, effect, values of the action variables read) -> index into shift_lists_, or -1
+  std::unordered_map<std::vector<std::uint32_t>, std::int64_t, GroundAtomHash> shift_cache_;
+  std::vector<std::uint32_t> shift_key_;
+  std::vector<std::vector<std::uint32_t>> shift_lists_;
+  std::unordered_map<std::vector<std::uint32_t>, std::uint32_t, GroundAtomHash> fact_map_ids_;
+  std::unordered_map<std::vector<std::uint32_t>, std::uint32_t, GroundAtomHash> map_list_ranges_;
 };
 
 }  // namespace

@@ -60,6 +60,19 @@ class InvariantFinder {
       visit(op.add_begin, op.del_end);
       for (std::uint32_t e = op.effects_begin; e < op.effects_end; ++e)
         visit(task.effects[e].add_begin, task.effects[e].del_end);
+      if (op.maps_begin == op.maps_end) continue;
+      // A fact map's pairs share one predicate; operators with the same list share the answer.
+      auto [it, fresh] = list_predicates_.try_emplace(op.maps_begin);
+      if (fresh) {
+        for (std::uint32_t k = op.maps_begin; k < op.maps_end; ++k)
+          it->second.push_back(predicate(task.map_pairs[task.fact_maps[task.map_lists[k]].pairs_begin].first));
+        std::sort(it->second.begin(), it->second.end());
+        it->second.erase(std::unique(it->second.begin(), it->second.end()), it->second.end());
+      }
+      for (PredicateId p : it->second) {
+        std::vector<std::uint32_t>& list = ops_of_[p];
+        if (list.empty() || list.back() != o) list.push_back(o);
+      }
     }
     initial_.assign(n, false);
     for (FactId f : task.initial) initial_[f] = true;
@@ -131,6 +144,8 @@ class InvariantFinder {
       }
     } reset{fact_instance_, touched};
 
+    map_instance_.assign(task_.fact_maps.size(), unknown_map);
+    list_info_.clear();
     const std::size_t num_instances = tuples.size();
     std::vector<std::uint32_t> initial_count(num_instances, 0);
     for (FactId f : touched)
@@ -214,6 +229,7 @@ class InvariantFinder {
       if (!collect(e, eff.cond_begin, eff.cond_end, eff.add_begin, eff.add_end, eff.del_begin, eff.del_end))
         return false;
     }
+    if (op.maps_begin != op.maps_end && !collect_maps(op, candidate, tuples, refinements)) return false;
     std::sort(events_.begin(), events_.end(), [](const AddEvent& a, const AddEvent& b) {
       return a.instance != b.instance ? a.instance < b.instance : a.guard < b.guard;
     });
@@ -229,6 +245,71 @@ class InvariantFinder {
       for (auto it = first; it != events_.end() && it->instance == inst && !balanced; ++it)
         balanced = it->scope == -1 || it->scope == scope;
       if (!balanced) may_empty[inst] = true;
+    }
+    return true;
+  }
+
+  static constexpr std::uint32_t unknown_map = UINT32_MAX - 1;  // map_instance_: not computed yet
+  static constexpr std::uint32_t mixed_map = UINT32_MAX - 2;    // map_instance_: not within one instance
+
+  /// The instance that all facts of a fact map belong to, none when no fact does, mixed_map otherwise.
+  std::uint32_t map_instance(std::uint32_t m) {
+    if (map_instance_[m] != unknown_map) return map_instance_[m];
+    const GroundTask::FactMap& map = task_.fact_maps[m];
+    std::uint32_t inst = instance(task_.map_pairs[map.pairs_begin].first);
+    for (std::uint32_t k = map.pairs_begin; k < map.pairs_end && inst != mixed_map; ++k)
+      if (instance(task_.map_pairs[k].first) != inst || instance(task_.map_pairs[k].second) != inst) inst = mixed_map;
+    return map_instance_[m] = inst;
+  }
+
+  /// The fact maps of an operator. A map within one instance keeps the invariant by itself: each pair is
+  /// guarded by its own source, which it deletes, and a map has one target per source. So an operator's maps
+  /// only need a closer look when one leaves its instance, two share an instance, or another effect of the
+  /// operator touches theirs; then every pair is checked as the conditional effect it stands for.
+  bool collect_maps(const GroundTask::Operator& op, const Candidate& candidate,
+                    const std::vector<std::vector<std::uint32_t>>& tuples, std::vector<Candidate>& refinements) {
+    auto [it, fresh] = list_info_.try_emplace(op.maps_begin);
+    ListInfo& info = it->second;
+    if (fresh) {
+      for (std::uint32_t k = op.maps_begin; k < op.maps_end && !info.mixed; ++k) {
+        const std::uint32_t inst = map_instance(task_.map_lists[k]);
+        if (inst == mixed_map) info.mixed = true;
+        if (inst != none) info.instances.push_back(inst);
+      }
+      std::sort(info.instances.begin(), info.instances.end());
+      for (std::size_t k = 1; k < info.instances.size(); ++k)
+        info.mixed = info.mixed || info.instances[k] == info.instances[k - 1];
+    }
+    bool separate = !info.mixed;
+    auto shared = [&](std::uint32_t inst) { return std::binary_search(info.instances.begin(), info.instances.end(), inst); };
+    for (const AddEvent& event : events_) separate = separate && !shared(event.instance);
+    for (const auto& [inst, scope] : deletes_) separate = separate && !shared(inst);
+    if (separate) return true;
+
+    const auto& lists = task_.lists;
+    std::int64_t scope = static_cast<std::int64_t>(task_.effects.size());
+    for (std::uint32_t k = op.maps_begin; k < op.maps_end; ++k) {
+      const GroundTask::FactMap& map = task_.fact_maps[task_.map_lists[k]];
+      for (std::uint32_t q = map.pairs_begin; q < map.pairs_end; ++q, ++scope) {
+        const auto [from, to] = task_.map_pairs[q];
+        if (instance(from) != none) deletes_.emplace_back(instance(from), scope);
+        const std::uint32_t inst = instance(to);
+        if (inst == none) continue;
+        FactId guard = none;
+        for (std::uint32_t p = op.pre_begin; p < op.pre_end && guard == none; ++p) {
+          const Literal& l = task_.literals[p];
+          if (!l.positive || task_.fact_derived[l.fact] || instance(l.fact) != inst) continue;
+          if (l.fact == to || l.fact == from ||
+              std::binary_search(lists.begin() + op.del_begin, lists.begin() + op.del_end, l.fact))
+            guard = l.fact;
+        }
+        if (guard == none && instance(from) == inst) guard = from;
+        if (guard == none) {
+          suggest(candidate, tuples[inst], 0, 0, 0, 0, op, refinements);
+          return false;
+        }
+        events_.push_back(AddEvent{inst, guard, to, scope});
+      }
     }
     return true;
   }
@@ -309,6 +390,13 @@ class InvariantFinder {
   std::vector<std::vector<FactId>> facts_of_;
   std::vector<std::vector<std::uint32_t>> ops_of_;
   std::vector<bool> initial_;
+  struct ListInfo {
+    std::vector<std::uint32_t> instances;  // of the list's maps, sorted
+    bool mixed = false;                    // a map leaves its instance, or two maps share one
+  };
+  std::unordered_map<std::uint32_t, std::vector<PredicateId>> list_predicates_;  // by the list's first index
+  std::vector<std::uint32_t> map_instance_;                                      // by fact map, per candidate
+  std::unordered_map<std::uint32_t, ListInfo> list_info_;                        // by the list's first index
   std::vector<AddEvent> events_;
   std::vector<std::pair<std::uint32_t, std::int64_t>> deletes_;
 };

@@ -19,20 +19,63 @@ std::uint32_t narrow(std::size_t value) {
 
 OperatorView Task::op(OperatorId id) const {
   const OperatorRecord& r = operators_[id];
+  const std::uint32_t expanded = value_map_prefix_[r.maps_end] - value_map_prefix_[r.maps_begin];
   return OperatorView{names_[r.name],
                       slice(arguments_, r.args_begin, r.args_end),
                       slice(literals_, r.pre_begin, r.pre_end),
                       slice(fact_lists_, r.add_begin, r.add_end),
                       slice(fact_lists_, r.del_begin, r.del_end),
                       r.first_effect,
-                      r.num_effects,
+                      r.num_explicit + expanded,
+                      r.num_explicit,
+                      slice(value_map_effects_, r.maps_begin, r.maps_end),
                       r.cost};
 }
 
 ConditionalEffectView Task::effect(EffectId id) const {
-  const EffectRecord& r = effects_[id];
-  return ConditionalEffectView{slice(literals_, r.cond_begin, r.cond_end), slice(fact_lists_, r.add_begin, r.add_end),
-                               slice(fact_lists_, r.del_begin, r.del_end), r.owner};
+  const auto owner = static_cast<OperatorId>(std::upper_bound(effect_starts_.begin(), effect_starts_.end(), id) -
+                                             effect_starts_.begin() - 1);
+  const OperatorRecord& o = operators_[owner];
+  std::uint32_t k = id - o.first_effect;
+  if (k < o.num_explicit) {
+    const EffectRecord& r = effects_[o.explicit_begin + k];
+    return ConditionalEffectView{slice(literals_, r.cond_begin, r.cond_end),
+                                 slice(fact_lists_, r.add_begin, r.add_end), slice(fact_lists_, r.del_begin, r.del_end),
+                                 owner};
+  }
+  // The k-th changed value over the operator's value-map entries, in order.
+  k -= o.num_explicit;
+  const std::uint32_t target = value_map_prefix_[o.maps_begin] + k;
+  const auto first = value_map_prefix_.begin() + o.maps_begin;
+  const auto entry = static_cast<std::size_t>(
+      std::upper_bound(first, value_map_prefix_.begin() + o.maps_end + 1, target) - value_map_prefix_.begin() - 1);
+  const ValueMapEffect& e = value_map_effects_[entry];
+  const ValueMapRecord& map = value_maps_[e.map];
+  const std::uint32_t from = value_map_changed_[map.changed_begin + (target - value_map_prefix_[entry])];
+  const std::uint32_t to = value_map_tables_[map.table_begin + from];
+  const Variable& variable = variables_[e.variable];
+  return ConditionalEffectView{std::span<const Literal>(&fact_literals_[variable.facts[from]], 1),
+                               std::span<const FactId>(&variable.facts[to], 1),
+                               std::span<const FactId>(&variable.facts[from], 1), owner};
+}
+
+std::span<const std::uint32_t> Task::value_map(ValueMapId id) const {
+  const ValueMapRecord& r = value_maps_[id];
+  return std::span<const std::uint32_t>(value_map_tables_.data() + r.table_begin, r.size);
+}
+
+std::size_t Task::memory_bytes() const {
+  auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  std::size_t total = sizeof(Task) + bytes(facts_) + bytes(atoms_) + bytes(variables_) + bytes(names_) +
+                      bytes(arguments_) + bytes(literals_) + bytes(fact_lists_) + bytes(operators_) +
+                      bytes(effects_) + bytes(axioms_) + bytes(value_maps_) + bytes(value_map_tables_) +
+                      bytes(value_map_changed_) + bytes(value_map_effects_) + bytes(value_map_prefix_) +
+                      bytes(fact_literals_) + bytes(effect_starts_) + bytes(initial_) + bytes(goal_);
+  for (const FactInfo& f : facts_) total += f.name.capacity();
+  for (const Variable& v : variables_) total += v.name.capacity() + bytes(v.facts);
+  for (const std::string& s : names_) total += s.capacity();
+  for (const std::string& s : arguments_) total += s.capacity();
+  return total;
 }
 
 AxiomView Task::axiom(AxiomId id) const {
@@ -141,8 +184,10 @@ OperatorId TaskBuilder::begin_operator(std::string_view name, std::vector<std::s
   r.pre_begin = r.pre_end = narrow(task_.literals_.size());
   r.add_begin = r.add_end = narrow(task_.fact_lists_.size());
   r.del_begin = r.del_end = r.add_end;
-  r.first_effect = narrow(task_.effects_.size());
-  r.num_effects = 0;
+  r.first_effect = 0;
+  r.explicit_begin = narrow(task_.effects_.size());
+  r.num_explicit = 0;
+  r.maps_begin = r.maps_end = 0;
   r.cost = cost;
   task_.operators_.push_back(r);
   open_operator_ = true;
@@ -162,7 +207,7 @@ void TaskBuilder::add_precondition(Literal literal) {
 void TaskBuilder::add_effect(FactId fact, bool is_add) {
   if (!open_operator_) throw std::logic_error("add_effect without begin_operator");
   Task::OperatorRecord& r = task_.operators_.back();
-  if (r.num_effects != 0) throw std::logic_error("unconditional effects must come before conditional ones");
+  if (r.num_explicit != 0) throw std::logic_error("unconditional effects must come before conditional ones");
   if (is_add) {
     if (r.del_end != r.del_begin) throw std::logic_error("adds must be added before deletes");
     task_.fact_lists_.push_back(fact);
@@ -192,7 +237,55 @@ void TaskBuilder::add_conditional_effect(std::span<const Literal> condition, std
   e.del_end = narrow(task_.fact_lists_.size());
   e.owner = narrow(task_.operators_.size() - 1);
   task_.effects_.push_back(e);
-  ++r.num_effects;
+  ++r.num_explicit;
+}
+
+std::size_t TaskBuilder::VectorHash::operator()(const std::vector<std::uint32_t>& v) const noexcept {
+  std::uint64_t h = 0x9e3779b97f4a7c15ULL;
+  for (std::uint32_t x : v) h = (h ^ x) * 0x100000001b3ULL + (h >> 29);
+  return static_cast<std::size_t>(h);
+}
+
+ValueMapId TaskBuilder::add_value_map(std::span<const std::uint32_t> to) {
+  std::vector<std::uint32_t> key(to.begin(), to.end());
+  const auto [it, fresh] = map_index_.try_emplace(std::move(key), narrow(task_.value_maps_.size()));
+  if (!fresh) return it->second;
+  Task::ValueMapRecord r{};
+  r.table_begin = narrow(task_.value_map_tables_.size());
+  r.size = narrow(to.size());
+  task_.value_map_tables_.insert(task_.value_map_tables_.end(), to.begin(), to.end());
+  r.changed_begin = narrow(task_.value_map_changed_.size());
+  for (std::uint32_t a = 0; a < to.size(); ++a)
+    if (to[a] != a) task_.value_map_changed_.push_back(a);
+  r.changed_end = narrow(task_.value_map_changed_.size());
+  task_.value_maps_.push_back(r);
+  return it->second;
+}
+
+void TaskBuilder::set_value_maps(std::span<const ValueMapEffect> entries) {
+  if (!open_operator_) throw std::logic_error("set_value_maps without begin_operator");
+  Task::OperatorRecord& r = task_.operators_.back();
+  if (r.maps_end != r.maps_begin) throw std::logic_error("set_value_maps called twice for one operator");
+  if (entries.empty()) return;
+  task_.num_value_map_effects_ += entries.size();
+  if (task_.value_map_prefix_.empty()) task_.value_map_prefix_.push_back(0);
+  std::vector<std::uint32_t> key;
+  key.reserve(entries.size() * 2);
+  for (const ValueMapEffect& e : entries) {
+    if (e.map >= task_.value_maps_.size()) throw std::logic_error("value map id out of range");
+    key.push_back(e.variable);
+    key.push_back(e.map);
+  }
+  const auto [it, fresh] = list_index_.try_emplace(std::move(key), narrow(task_.value_map_effects_.size()));
+  r.maps_begin = it->second;
+  r.maps_end = narrow(it->second + entries.size());
+  if (!fresh) return;
+  ++task_.num_value_map_lists_;
+  for (const ValueMapEffect& e : entries) {
+    const Task::ValueMapRecord& map = task_.value_maps_[e.map];
+    task_.value_map_effects_.push_back(e);
+    task_.value_map_prefix_.push_back(task_.value_map_prefix_.back() + (map.changed_end - map.changed_begin));
+  }
 }
 
 void TaskBuilder::add_axiom(FactId head, std::span<const Literal> body, std::uint32_t layer) {
@@ -243,7 +336,32 @@ Task TaskBuilder::finish() {
     if (task_.facts_[f].variable == std::numeric_limits<VariableId>::max())
       add_variable(task_.facts_[f].name, {f}, /*has_none_value=*/true);
   }
+  for (const ValueMapEffect& e : task_.value_map_effects_) {
+    if (e.variable >= task_.variables_.size()) throw std::logic_error("task: a value map names a variable out of range");
+    const Variable& variable = task_.variables_[e.variable];
+    const std::span<const std::uint32_t> to = task_.value_map(e.map);
+    if (variable.derived || to.size() != variable.domain_size())
+      throw std::logic_error("task: a value map does not fit variable " + variable.name);
+    for (std::uint32_t a = 0; a < to.size(); ++a)
+      if (a < variable.facts.size() ? to[a] >= variable.facts.size() : to[a] != a)
+        throw std::logic_error("task: a value map of variable " + variable.name + " leaves or enters its none value");
+  }
+  if (task_.value_map_prefix_.empty()) task_.value_map_prefix_.push_back(0);
+  task_.fact_literals_.resize(n);
+  for (FactId f = 0; f < n; ++f) task_.fact_literals_[f] = Literal{f, true};
+  // Effect ids: each operator's explicit effects, then the expansion of its value maps.
+  std::size_t next_effect = 0;
+  task_.effect_starts_.resize(task_.operators_.size());
+  for (std::size_t o = 0; o < task_.operators_.size(); ++o) {
+    Task::OperatorRecord& r = task_.operators_[o];
+    r.first_effect = narrow(next_effect);
+    task_.effect_starts_[o] = r.first_effect;
+    next_effect += r.num_explicit + (task_.value_map_prefix_[r.maps_end] - task_.value_map_prefix_[r.maps_begin]);
+  }
+  task_.num_effect_ids_ = narrow(next_effect);
   open_operator_ = false;
+  map_index_.clear();
+  list_index_.clear();
   name_index_.clear();
   Task done = std::move(task_);
   task_ = Task{};

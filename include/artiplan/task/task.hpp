@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace artiplan::task {
@@ -18,6 +19,7 @@ using OperatorId = std::uint32_t;
 using EffectId = std::uint32_t;
 using VariableId = std::uint32_t;
 using AxiomId = std::uint32_t;
+using ValueMapId = std::uint32_t;
 
 /// A fact that must hold (positive) or must not hold (negative).
 struct Literal {
@@ -56,6 +58,17 @@ struct ConditionalEffectView {
   OperatorId owner = 0;
 };
 
+/// "Whatever value a the variable has before the operator, it has value to[a] after" (to = Task::value_map(map),
+/// one entry per value of the variable, the none value mapped to itself). It is the compact form of one
+/// conditional effect per value a with to[a] != a: "when fact(a): delete fact(a), add fact(to[a])". The
+/// operator's effect list (OperatorView::first_effect..) also holds those conditional effects, numbered after
+/// the operator's explicit ones, so a reader that ignores value maps sees exactly the same task.
+struct ValueMapEffect {
+  VariableId variable = 0;
+  ValueMapId map = 0;
+  friend bool operator==(const ValueMapEffect&, const ValueMapEffect&) = default;
+};
+
 struct OperatorView {
   std::string_view name;                   ///< the action's name
   std::span<const std::string> arguments;  ///< the objects it was grounded with
@@ -63,7 +76,10 @@ struct OperatorView {
   std::span<const FactId> add;  ///< unconditional adds
   std::span<const FactId> del;  ///< unconditional deletes
   EffectId first_effect = 0;    ///< conditional effects are first_effect .. first_effect+num_effects-1
-  std::uint32_t num_effects = 0;
+  std::uint32_t num_effects = 0;  ///< explicit ones first, then the expansion of value_maps
+  std::uint32_t num_explicit_effects = 0;
+  /// The value maps of the operator; operators that move the same variables the same way share one list.
+  std::span<const ValueMapEffect> value_maps;
   std::int64_t cost = 1;
 };
 
@@ -89,7 +105,18 @@ class Task {
   [[nodiscard]] std::size_t num_facts() const { return facts_.size(); }
   [[nodiscard]] std::size_t num_variables() const { return variables_.size(); }
   [[nodiscard]] std::size_t num_operators() const { return operators_.size(); }
-  [[nodiscard]] std::size_t num_conditional_effects() const { return effects_.size(); }
+  /// Every conditional effect, the expansion of value maps included.
+  [[nodiscard]] std::size_t num_conditional_effects() const { return num_effect_ids_; }
+  /// Conditional effects stored as such (not expanded from a value map).
+  [[nodiscard]] std::size_t num_explicit_effects() const { return effects_.size(); }
+  /// Distinct value maps (tables) and the (variable, map) entries over all operators.
+  [[nodiscard]] std::size_t num_value_maps() const { return value_maps_.size(); }
+  [[nodiscard]] std::size_t num_value_map_effects() const { return num_value_map_effects_; }
+  /// Distinct lists of value-map entries, and their entries (what the task stores).
+  [[nodiscard]] std::size_t num_value_map_lists() const { return num_value_map_lists_; }
+  [[nodiscard]] std::size_t num_stored_value_map_effects() const { return value_map_effects_.size(); }
+  /// Bytes of the task's arrays (names and strings included): its memory, roughly.
+  [[nodiscard]] std::size_t memory_bytes() const;
   [[nodiscard]] std::size_t num_axioms() const { return axioms_.size(); }
   [[nodiscard]] std::uint32_t num_axiom_layers() const { return num_axiom_layers_; }
 
@@ -102,7 +129,10 @@ class Task {
 
   // --- operators, effects, axioms
   [[nodiscard]] OperatorView op(OperatorId id) const;
+  /// A conditional effect; ids past an operator's explicit effects are expanded from its value maps on the fly.
   [[nodiscard]] ConditionalEffectView effect(EffectId id) const;
+  /// The table of a value map: new value by old value.
+  [[nodiscard]] std::span<const std::uint32_t> value_map(ValueMapId id) const;
   [[nodiscard]] AxiomView axiom(AxiomId id) const;
   /// "(name arg1 arg2 ...)", the IPC plan format of one step.
   [[nodiscard]] std::string operator_label(OperatorId id) const;
@@ -117,7 +147,7 @@ class Task {
   void replace_initial(std::vector<FactId> true_facts);
 
   // --- what the task uses (engines check these against what they support)
-  [[nodiscard]] bool has_conditional_effects() const { return !effects_.empty(); }
+  [[nodiscard]] bool has_conditional_effects() const { return num_effect_ids_ != 0; }
   [[nodiscard]] bool has_axioms() const { return !axioms_.empty(); }
   [[nodiscard]] bool has_action_costs() const { return has_action_costs_; }  ///< a metric over total-cost
   [[nodiscard]] bool has_negative_conditions() const { return has_negative_conditions_; }
@@ -134,9 +164,15 @@ class Task {
     std::uint32_t pre_begin, pre_end;
     std::uint32_t add_begin, add_end;
     std::uint32_t del_begin, del_end;
-    EffectId first_effect;
-    std::uint32_t num_effects;
+    EffectId first_effect;            // numbered by finish()
+    std::uint32_t explicit_begin;     // into effects_
+    std::uint32_t num_explicit;
+    std::uint32_t maps_begin, maps_end;  // into value_map_effects_
     std::int64_t cost;
+  };
+  struct ValueMapRecord {
+    std::uint32_t table_begin, size;      // into value_map_tables_
+    std::uint32_t changed_begin, changed_end;  // into value_map_changed_: the values a with to[a] != a
   };
   struct EffectRecord {
     std::uint32_t cond_begin, cond_end;
@@ -164,6 +200,16 @@ class Task {
   std::vector<OperatorRecord> operators_;
   std::vector<EffectRecord> effects_;
   std::vector<AxiomRecord> axioms_;
+  std::vector<ValueMapRecord> value_maps_;
+  std::vector<std::uint32_t> value_map_tables_;
+  std::vector<std::uint32_t> value_map_changed_;
+  std::vector<ValueMapEffect> value_map_effects_;
+  std::vector<std::uint32_t> value_map_prefix_;  // per entry of value_map_effects_ (and one past): changed values before
+  std::vector<Literal> fact_literals_;           // the positive literal of each fact (conditions of expanded effects)
+  std::vector<EffectId> effect_starts_;          // per operator: first_effect (for finding an effect's owner)
+  std::size_t num_effect_ids_ = 0;
+  std::size_t num_value_map_effects_ = 0;
+  std::size_t num_value_map_lists_ = 0;
   std::vector<FactId> initial_;
   std::vector<Literal> goal_;
   std::uint32_t num_axiom_layers_ = 0;
@@ -191,6 +237,11 @@ class TaskBuilder {
   /// A conditional effect of the operator begun last.
   void add_conditional_effect(std::span<const Literal> condition, std::span<const FactId> add,
                               std::span<const FactId> del);
+  /// A value map (new value by old value, one entry per value of the variables it will be used with); equal
+  /// tables get one id.
+  ValueMapId add_value_map(std::span<const std::uint32_t> to);
+  /// The value maps of the operator begun last (once per operator); an equal list is stored once.
+  void set_value_maps(std::span<const ValueMapEffect> entries);
 
   void add_axiom(FactId head, std::span<const Literal> body, std::uint32_t layer);
   void set_initial(std::vector<FactId> true_facts);
@@ -208,6 +259,11 @@ class TaskBuilder {
   Task task_;
   std::uint32_t intern_name(std::string_view name);
   std::vector<std::string_view> name_index_;  // for de-duplicating action and predicate names (linear; few names)
+  struct VectorHash {
+    std::size_t operator()(const std::vector<std::uint32_t>& v) const noexcept;
+  };
+  std::unordered_map<std::vector<std::uint32_t>, ValueMapId, VectorHash> map_index_;
+  std::unordered_map<std::vector<std::uint32_t>, std::uint32_t, VectorHash> list_index_;  // -> begin of the list
   bool open_operator_ = false;
 };
 
