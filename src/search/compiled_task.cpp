@@ -64,7 +64,7 @@ CompiledTask::CompiledTask(const task::Task& t) : task(t) {
   std::vector<bool> blocked(num_vars, false);
   std::vector<std::uint32_t> blocked_list;
   std::vector<std::uint32_t> table_of_map(task.num_value_maps(), UINT32_MAX);  // offset into shift_table
-  std::vector<std::uint32_t> changes_of_map(task.num_value_maps(), 0);       // values it changes
+  std::vector<std::uint32_t> changes_of_map(task.num_value_maps(), 0);         // values it changes
   for (task::ValueMapId m = 0; m < task.num_value_maps(); ++m) {
     const std::span<const std::uint32_t> to = task.value_map(m);
     for (std::uint32_t a = 0; a < to.size(); ++a) changes_of_map[m] += to[a] != a ? 1U : 0U;
@@ -142,7 +142,8 @@ CompiledTask::CompiledTask(const task::Task& t) : task(t) {
     std::vector<std::uint32_t> expanded_vars;
     for (std::size_t i = 0; i < maps.size(); ++i) {
       const std::uint32_t var = maps[i].variable;
-      const bool repeated = (i > 0 && maps[i - 1].variable == var) || (i + 1 < maps.size() && maps[i + 1].variable == var);
+      const bool repeated =
+          (i > 0 && maps[i - 1].variable == var) || (i + 1 < maps.size() && maps[i + 1].variable == var);
       if (repeated || blocked[var] || candidates.count(var) != 0) expanded_vars.push_back(var);
     }
     if (!expanded_vars.empty()) {

@@ -62,6 +62,7 @@ struct GroundTask {
 
 struct InstantiateOptions {
   bool merge_duplicate_operators = true;
+  bool value_maps = true;  ///< see GroundingOptions::value_maps
   /// Asked every few operators; instantiate() throws task::TimeLimitError once it returns true (see
   /// GroundingOptions::stop).
   std::function<bool()> stop;

@@ -31,8 +31,8 @@ std::string atom_name(const detail::LiftedTask& lifted, const detail::AtomTable&
 /// table on it; any other (or a second map on one variable in an operator) stays conditional effects.
 struct ValueMaps {
   struct List {
-    std::vector<ValueMapEffect> entries;                  // sorted by variable
-    std::vector<std::pair<FactId, FactId>> expanded;      // pairs left as conditional effects
+    std::vector<ValueMapEffect> entries;              // sorted by variable
+    std::vector<std::pair<FactId, FactId>> expanded;  // pairs left as conditional effects
   };
   std::unordered_map<std::uint32_t, List> lists;  // by the first index of the operator's range of map_lists
 };
@@ -166,6 +166,7 @@ Task ground(const pddl::Domain& domain, const pddl::Problem& problem, const Grou
   detail::AtomTable table;
   detail::InstantiateOptions instantiate_options;
   instantiate_options.merge_duplicate_operators = options.merge_duplicate_operators;
+  instantiate_options.value_maps = options.value_maps;
   instantiate_options.stop = options.stop;
   const detail::GroundTask g = detail::instantiate(lifted, table, instantiate_options);
   const double ground_seconds = seconds_since(ground_start);

@@ -20,7 +20,7 @@ namespace {
   throw pddl::PddlError(std::move(d));
 }
 
-constexpr std::uint32_t static_true = UINT32_MAX;      // atom status: holds in every state
+constexpr std::uint32_t static_true = UINT32_MAX;       // atom status: holds in every state
 constexpr std::uint32_t always_false = UINT32_MAX - 1;  // atom status: never holds (a dead derived atom)
 
 bool literal_less(const Literal& a, const Literal& b) {
@@ -33,7 +33,9 @@ void sort_unique(std::vector<T>& v, std::size_t begin, Less less) {
   v.erase(std::unique(v.begin() + static_cast<std::ptrdiff_t>(begin), v.end()), v.end());
 }
 
-std::uint64_t mix(std::uint64_t h, std::uint64_t v) { return (h ^ (v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2))); }
+std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
+  return (h ^ (v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2)));
+}
 
 /// Assigns each derived predicate its stratum; throws when negation goes through a cycle.
 std::vector<std::uint32_t> stratify(const LiftedTask& lifted) {
@@ -50,9 +52,9 @@ std::vector<std::uint32_t> stratify(const LiftedTask& lifted) {
           stratum[axiom.head] = need;
           changed = true;
           if (need > num_derived) {
-            fail(axiom.location, "the derived predicates are not stratifiable: '" +
-                                     lifted.predicates[axiom.head].name + "' depends on the negation of '" +
-                                     lifted.predicates[l.atom.predicate].name + "' through a cycle");
+            fail(axiom.location, "the derived predicates are not stratifiable: '" + lifted.predicates[axiom.head].name +
+                                     "' depends on the negation of '" + lifted.predicates[l.atom.predicate].name +
+                                     "' through a cycle");
           }
         }
       }
@@ -71,7 +73,8 @@ class Instantiator {
     const std::vector<std::uint32_t> strata = stratify(lifted_);
     register_predicates();
     for (const LiftedAtom& a : lifted_.init)
-      if (lifted_.predicates[a.predicate].kind == PredicateKind::type) datalog_.add_type_member(a.predicate, object_of(a.args[0]));
+      if (lifted_.predicates[a.predicate].kind == PredicateKind::type)
+        datalog_.add_type_member(a.predicate, object_of(a.args[0]));
     build_rules();
     for (const LiftedAtom& a : lifted_.init) {
       std::vector<std::uint32_t> args;
@@ -89,6 +92,30 @@ class Instantiator {
   }
 
  private:
+  struct EffectPlan {
+    std::vector<RuleAtom> body;
+    std::vector<Filter> filters;
+    JoinPlan plan;
+    std::vector<std::uint32_t> dynamic_literals;  // condition literals over fluent/derived atoms
+    bool shift = false;                           // has the shape of a value shift (is_shift)
+    std::vector<Term> used;  // for a shift: the action variables it reads, which its instances depend on
+    // A split shift (split_shift): the families come from the key join, each family's map from the value join.
+    bool split = false;
+    std::vector<Term> family_terms;  // the source atom's arguments outside the shifted positions
+    std::vector<Term> family_vars;   // the variables among them
+    std::vector<RuleAtom> key_body, value_body;
+    std::vector<Filter> key_filters, value_filters;
+    JoinPlan key_plan, value_plan;
+  };
+  struct ActionPlans {
+    std::vector<bool> prebound;
+    std::vector<EffectPlan> effects;
+  };
+  struct TempEffect {
+    std::uint32_t cond_begin, cond_end, add_begin, add_end, del_begin, del_end;
+    std::uint64_t hash;
+  };
+
   void check_stop() const {
     if (options_.stop && options_.stop()) throw TimeLimitError();
   }
@@ -160,8 +187,8 @@ class Instantiator {
     const LiftedAtom& to = e.add[0];
     if (!(e.del[0] == from) || to.predicate != from.predicate) return false;
     auto effect_variable = [&](Term t) {
-      return !is_constant(t) && std::find(e.variables.begin(), e.variables.end(), static_cast<std::uint32_t>(t)) !=
-                                    e.variables.end();
+      return !is_constant(t) &&
+             std::find(e.variables.begin(), e.variables.end(), static_cast<std::uint32_t>(t)) != e.variables.end();
     };
     bool differs = false;
     for (std::size_t i = 0; i < from.args.size(); ++i) {
@@ -171,6 +198,54 @@ class Instantiator {
       differs = true;
     }
     return differs;
+  }
+
+  /// Splits a shift's condition into the literals without its shifted variables (which pick the families
+  /// of atoms it shifts) and those with them, when the latter read nothing but the shifted variables and
+  /// the family's arguments: then each family's map is grounded once, whichever bindings reach it.
+  void split_shift(const LiftedAction& action, const LiftedEffect& e, EffectPlan& plan) const {
+    const LiftedAtom& from = e.del[0];
+    const LiftedAtom& to = e.add[0];
+    std::vector<Term> shifted;
+    for (std::size_t i = 0; i < from.args.size(); ++i) {
+      if (from.args[i] != to.args[i]) {
+        shifted.push_back(from.args[i]);
+        shifted.push_back(to.args[i]);
+      } else {
+        plan.family_terms.push_back(from.args[i]);
+        if (!is_constant(from.args[i]) &&
+            std::find(plan.family_vars.begin(), plan.family_vars.end(), from.args[i]) == plan.family_vars.end())
+          plan.family_vars.push_back(from.args[i]);
+      }
+    }
+    auto in = [](const std::vector<Term>& v, Term t) { return std::find(v.begin(), v.end(), t) != v.end(); };
+    std::vector<LiftedLiteral> key, value;
+    for (const LiftedLiteral& l : e.condition) {
+      bool reads_shifted = false, reads_other = false;
+      for (Term t : l.atom.args) {
+        if (is_constant(t)) continue;
+        reads_shifted = reads_shifted || in(shifted, t);
+        reads_other = reads_other || (!in(shifted, t) && !in(plan.family_vars, t));
+      }
+      if (reads_shifted && reads_other) return;
+      (reads_shifted ? value : key).push_back(l);
+    }
+    add_condition(key, plan.key_body, plan.key_filters);
+    add_condition(value, plan.value_body, plan.value_filters);
+    auto add_variable_types = [&](std::vector<RuleAtom>& body, bool shifted_vars) {
+      const std::size_t condition_atoms = body.size();
+      for (std::uint32_t v : e.variables) {
+        if (in(shifted, static_cast<Term>(v)) != shifted_vars) continue;
+        bool bound = false;
+        if (action.variable_types[v] == object_type_)
+          for (std::size_t a = 0; a < condition_atoms && !bound; ++a)
+            for (Term t : body[a].args) bound = bound || t == static_cast<Term>(v);
+        if (!bound) body.push_back(RuleAtom{action.variable_types[v], {static_cast<Term>(v)}});
+      }
+    };
+    add_variable_types(plan.key_body, false);
+    add_variable_types(plan.value_body, true);
+    plan.split = true;
   }
 
   /// Literals over static predicates and equality are decided by the joins; these are not.
@@ -224,9 +299,10 @@ class Instantiator {
         }
         std::vector<bool> prebound(num_vars, false);
         for (std::uint32_t v = 0; v < action.num_bound; ++v) prebound[v] = true;
-        if (is_shift(e)) {
+        if (options_.value_maps && is_shift(e)) {
           plan.shift = true;
           used_action_variables(e, action.num_bound, plan.used);
+          split_shift(action, e, plan);
         }
         plans.effects.push_back(std::move(plan));
         plans.prebound = prebound;
@@ -241,6 +317,26 @@ class Instantiator {
           projection = table_.add_predicate(static_cast<std::uint32_t>(used.size()));
           projections.emplace_back(used, projection);
           rule.heads.push_back(RuleAtom{projection, used});
+        }
+        if (const EffectPlan& p = plans.effects.back(); p.split) {
+          // Reachability in two joins, as the map is grounded: the families the binding reaches, then each
+          // family's shifted atoms (instead of one join over both).
+          const RuleAtom family{table_.add_predicate(static_cast<std::uint32_t>(p.family_vars.size())), p.family_vars};
+          Rule families;
+          families.num_variables = num_vars;
+          families.body.push_back(RuleAtom{projection, used});
+          families.body.insert(families.body.end(), p.key_body.begin(), p.key_body.end());
+          families.filters = p.key_filters;
+          families.heads.push_back(family);
+          effect_rules_.push_back(std::move(families));
+          Rule shifted;
+          shifted.num_variables = num_vars;
+          shifted.body.push_back(family);
+          shifted.body.insert(shifted.body.end(), p.value_body.begin(), p.value_body.end());
+          shifted.filters = p.value_filters;
+          shifted.heads.push_back(RuleAtom{e.add[0].predicate, e.add[0].args});
+          effect_rules_.push_back(std::move(shifted));
+          continue;
         }
         Rule effect_rule;
         effect_rule.num_variables = num_vars;
@@ -274,7 +370,14 @@ class Instantiator {
     }
     // Effect plans are made after every rule exists (plans create the indexes they need).
     for (ActionPlans& plans : action_plans_)
-      for (EffectPlan& p : plans.effects) p.plan = datalog_.plan(p.body, p.filters, plans.prebound);
+      for (EffectPlan& p : plans.effects) {
+        p.plan = datalog_.plan(p.body, p.filters, plans.prebound);
+        if (!p.split) continue;
+        p.key_plan = datalog_.plan(p.key_body, p.key_filters, plans.prebound);
+        std::vector<bool> family_bound(plans.prebound.size(), false);
+        for (Term t : p.family_vars) family_bound[static_cast<std::size_t>(t)] = true;
+        p.value_plan = datalog_.plan(p.value_body, p.value_filters, family_bound);
+      }
   }
 
   // ---- atoms -> facts ---------------------------------------------------------------------------------
@@ -458,23 +561,6 @@ class Instantiator {
   }
 
   // ---- operators ----------------------------------------------------------------------------------------
-  struct EffectPlan {
-    std::vector<RuleAtom> body;
-    std::vector<Filter> filters;
-    JoinPlan plan;
-    std::vector<std::uint32_t> dynamic_literals;  // condition literals over fluent/derived atoms
-    bool shift = false;       // has the shape of a value shift (is_shift)
-    std::vector<Term> used;   // for a shift: the action variables it reads, which its instances depend on
-  };
-  struct ActionPlans {
-    std::vector<bool> prebound;
-    std::vector<EffectPlan> effects;
-  };
-  struct TempEffect {
-    std::uint32_t cond_begin, cond_end, add_begin, add_end, del_begin, del_end;
-    std::uint64_t hash;
-  };
-
   std::int64_t evaluate_cost(const LiftedAction& action, const std::uint32_t* binding) {
     if (!lifted_.use_costs) return 1;
     double cost = action.cost.constant;
@@ -485,13 +571,14 @@ class Instantiator {
       if (it == lifted_.function_values.end()) {
         std::string name = "(" + lifted_.function_names[term.function];
         for (std::size_t i = 1; i < key.size(); ++i) name += " " + lifted_.objects[key[i]];
-        fail(term.location, "the cost " + name + ") of action '" + action.name + "' has no value in the problem's :init");
+        fail(term.location,
+             "the cost " + name + ") of action '" + action.name + "' has no value in the problem's :init");
       }
       cost += it->second;
     }
     if (cost < 0 || std::floor(cost) != cost || cost > 9.0e18)
-      fail(action.cost.location, "action '" + action.name + "' has cost " + std::to_string(cost) +
-                                     "; costs must be non-negative integers");
+      fail(action.cost.location,
+           "action '" + action.name + "' has cost " + std::to_string(cost) + "; costs must be non-negative integers");
     return static_cast<std::int64_t>(cost);
   }
 
@@ -501,8 +588,16 @@ class Instantiator {
       const LiftedAction& action = lifted_.actions[i];
       ActionPlans& plans = action_plans_[i];
       binding.assign(action.variable_types.size() + 1, 0);
+      binding_size_ = binding.size();
       std::uint32_t count = 0;
-      for (std::uint32_t instance : datalog_.atoms_of(action_predicate_[i])) {
+      // Operators in the order of their bindings, not of the fixpoint's discovery (which depends on how the
+      // rules were split): the same task whatever the join plans.
+      std::vector<std::uint32_t> instances = datalog_.atoms_of(action_predicate_[i]);
+      std::sort(instances.begin(), instances.end(), [&](std::uint32_t a, std::uint32_t b) {
+        return std::lexicographical_compare(table_.args(a), table_.args(a) + action.num_bound, table_.args(b),
+                                            table_.args(b) + action.num_bound);
+      });
+      for (std::uint32_t instance : instances) {
         if (++count % 64 == 0) check_stop();  // an operator may have hundreds of conditional effects
         const std::uint32_t* args = table_.args(instance);
         std::copy(args, args + action.num_bound, binding.begin());
@@ -511,8 +606,8 @@ class Instantiator {
     }
   }
 
-  void build_operator(std::uint32_t action_id, std::uint32_t instance, const LiftedAction& action,
-                      ActionPlans& plans, std::uint32_t* binding) {
+  void build_operator(std::uint32_t action_id, std::uint32_t instance, const LiftedAction& action, ActionPlans& plans,
+                      std::uint32_t* binding) {
     pre_.clear();
     uadd_.clear();
     udel_.clear();
@@ -561,6 +656,7 @@ class Instantiator {
 
   /// Index into shift_lists_ of the effect's fact maps, or -1 when they are not maps.
   std::int64_t ground_shift(const LiftedEffect& effect, const EffectPlan& plan, std::uint32_t* binding) {
+    if (plan.split) return ground_split_shift(effect, plan, binding);
     const LiftedAtom& from = effect.del[0];
     const LiftedAtom& to = effect.add[0];
     // (family of the source atom, source fact, target fact); the family is the source's other arguments
@@ -601,6 +697,60 @@ class Instantiator {
     std::sort(maps.begin(), maps.end());
     shift_lists_.push_back(std::move(maps));
     return static_cast<std::int64_t>(shift_lists_.size() - 1);
+  }
+
+  /// ground_shift for a split shift: the families the binding reaches, each family's map grounded once.
+  std::int64_t ground_split_shift(const LiftedEffect& effect, const EffectPlan& plan, std::uint32_t* binding) {
+    std::vector<std::uint32_t> maps;
+    bool ok = true;
+    std::vector<std::uint32_t> key;
+    std::vector<std::uint32_t> inner;
+    auto family = [&](const std::uint32_t* b) {
+      if (!ok) return;
+      key.clear();
+      for (Term t : plan.family_terms) key.push_back(value(t, b));
+      auto [it, fresh] = family_maps_[&plan].try_emplace(key, 0);
+      if (fresh) {
+        inner.assign(b, b + binding_size_);
+        it->second = ground_family(effect, plan, inner.data());
+      }
+      if (it->second == -1) ok = false;
+      if (it->second >= 0) maps.push_back(static_cast<std::uint32_t>(it->second));
+    };
+    datalog_.enumerate(plan.key_plan, plan.key_body, plan.key_filters, binding, family);
+    if (!ok) return -1;
+    std::sort(maps.begin(), maps.end());
+    maps.erase(std::unique(maps.begin(), maps.end()), maps.end());
+    shift_lists_.push_back(std::move(maps));
+    return static_cast<std::int64_t>(shift_lists_.size() - 1);
+  }
+
+  /// The fact map of one family (its arguments bound in `binding`): its id, -2 when empty, -1 when the
+  /// pairs are no map.
+  std::int64_t ground_family(const LiftedEffect& effect, const EffectPlan& plan, std::uint32_t* binding) {
+    const LiftedAtom& from = effect.del[0];
+    const LiftedAtom& to = effect.add[0];
+    std::vector<std::pair<FactId, FactId>> pairs;
+    bool ok = true;
+    auto found = [&](const std::uint32_t* b) {
+      if (!ok) return;
+      const std::uint32_t from_atom = find_atom(from, b);
+      if (from_atom == AtomTable::npos || status_[from_atom] >= always_false) return;  // never holds
+      const std::uint32_t to_atom = find_atom(to, b);
+      if (to_atom == AtomTable::npos || status_[to_atom] >= always_false) {
+        ok = false;
+        return;
+      }
+      if (from_atom != to_atom) pairs.emplace_back(status_[from_atom], status_[to_atom]);
+    };
+    datalog_.enumerate(plan.value_plan, plan.value_body, plan.value_filters, binding, found);
+    if (!ok) return -1;
+    std::sort(pairs.begin(), pairs.end());
+    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+    for (std::size_t k = 1; k < pairs.size(); ++k)
+      if (pairs[k].first == pairs[k - 1].first) return -1;  // two targets
+    if (pairs.empty()) return -2;
+    return intern_fact_map(pairs);
   }
 
   std::uint32_t intern_fact_map(const std::vector<std::pair<FactId, FactId>>& pairs) {
@@ -735,7 +885,9 @@ class Instantiator {
       if (range_less(effect_facts_, b.add_begin, b.add_end, a.add_begin, a.add_end, std::less<>())) return false;
       return range_less(effect_facts_, a.del_begin, a.del_end, b.del_begin, b.del_end, std::less<>());
     };
-    auto effect_equal = [&](const TempEffect& a, const TempEffect& b) { return !effect_less(a, b) && !effect_less(b, a); };
+    auto effect_equal = [&](const TempEffect& a, const TempEffect& b) {
+      return !effect_less(a, b) && !effect_less(b, a);
+    };
     std::sort(canonical_.begin(), canonical_.end(), effect_less);
     canonical_.erase(std::unique(canonical_.begin(), canonical_.end(), effect_equal), canonical_.end());
 
@@ -884,6 +1036,10 @@ class Instantiator {
   std::unordered_map<std::vector<std::uint32_t>, std::int64_t, GroundAtomHash> shift_cache_;
   std::vector<std::uint32_t> shift_key_;
   std::vector<std::vector<std::uint32_t>> shift_lists_;
+  // split shifts: by effect plan, the family's arguments -> fact map id, -2 (none) or -1 (no map)
+  std::unordered_map<const EffectPlan*, std::unordered_map<std::vector<std::uint32_t>, std::int64_t, GroundAtomHash>>
+      family_maps_;
+  std::size_t binding_size_ = 0;
   std::unordered_map<std::vector<std::uint32_t>, std::uint32_t, GroundAtomHash> fact_map_ids_;
   std::unordered_map<std::vector<std::uint32_t>, std::uint32_t, GroundAtomHash> map_list_ranges_;
 };

@@ -19,9 +19,15 @@ using PredicateId = std::uint32_t;
 
 /// A term: a variable (>= 0, an index into the owner's variable list) or an object (< 0, see constant_term).
 using Term = std::int32_t;
-inline Term constant_term(ObjectId object) { return -static_cast<Term>(object) - 1; }
-inline bool is_constant(Term term) { return term < 0; }
-inline ObjectId object_of(Term term) { return static_cast<ObjectId>(-term - 1); }
+inline Term constant_term(ObjectId object) {
+  return -static_cast<Term>(object) - 1;
+}
+inline bool is_constant(Term term) {
+  return term < 0;
+}
+inline ObjectId object_of(Term term) {
+  return static_cast<ObjectId>(-term - 1);
+}
 
 enum class PredicateKind : std::uint8_t {
   fluent,    ///< changed by some action
@@ -96,9 +102,15 @@ struct LiftedAxiom {
 
 struct GroundAtomHash {
   std::size_t operator()(const std::vector<std::uint32_t>& key) const noexcept {
-    std::uint64_t h = 0x9e3779b97f4a7c15ULL;
-    for (std::uint32_t v : key) h = (h ^ v) * 0x100000001b3ULL + (h >> 29);
-    return static_cast<std::size_t>(h);
+    // Every element mixed through a full 64-bit multiply and the result finalised: small object ids in
+    // similar tuples must not share buckets (a weak hash made the :init of 1000-joint tasks quadratic).
+    std::uint64_t h = 0x9e3779b97f4a7c15ULL ^ key.size();
+    for (std::uint32_t v : key) {
+      h = (h ^ v) * 0xbf58476d1ce4e5b9ULL;
+      h ^= h >> 31;
+    }
+    h = (h ^ (h >> 30)) * 0x94d049bb133111ebULL;
+    return static_cast<std::size_t>(h ^ (h >> 31));
   }
 };
 

@@ -153,7 +153,8 @@ class InvariantFinder {
     std::vector<bool> may_empty(num_instances, false);
 
     std::vector<std::uint32_t> ops;
-    for (const Part& part : candidate) ops.insert(ops.end(), ops_of_[part.predicate].begin(), ops_of_[part.predicate].end());
+    for (const Part& part : candidate)
+      ops.insert(ops.end(), ops_of_[part.predicate].begin(), ops_of_[part.predicate].end());
     std::sort(ops.begin(), ops.end());
     ops.erase(std::unique(ops.begin(), ops.end()), ops.end());
     for (std::uint32_t o : ops)
@@ -181,8 +182,9 @@ class InvariantFinder {
     return out + ")";
   }
 
-  bool check_operator(std::uint32_t o, const Candidate& candidate, const std::vector<std::vector<std::uint32_t>>& tuples,
-                      std::vector<bool>& may_empty, std::vector<Candidate>& refinements) {
+  bool check_operator(std::uint32_t o, const Candidate& candidate,
+                      const std::vector<std::vector<std::uint32_t>>& tuples, std::vector<bool>& may_empty,
+                      std::vector<Candidate>& refinements) {
     const GroundTask::Operator& op = task_.operators[o];
     const auto& lists = task_.lists;
     auto deleted_in = [&](FactId g, std::uint32_t begin, std::uint32_t end) {
@@ -281,7 +283,9 @@ class InvariantFinder {
         info.mixed = info.mixed || info.instances[k] == info.instances[k - 1];
     }
     bool separate = !info.mixed;
-    auto shared = [&](std::uint32_t inst) { return std::binary_search(info.instances.begin(), info.instances.end(), inst); };
+    auto shared = [&](std::uint32_t inst) {
+      return std::binary_search(info.instances.begin(), info.instances.end(), inst);
+    };
     for (const AddEvent& event : events_) separate = separate && !shared(event.instance);
     for (const auto& [inst, scope] : deletes_) separate = separate && !shared(inst);
     if (separate) return true;

@@ -39,9 +39,8 @@ ConditionalEffectView Task::effect(EffectId id) const {
   std::uint32_t k = id - o.first_effect;
   if (k < o.num_explicit) {
     const EffectRecord& r = effects_[o.explicit_begin + k];
-    return ConditionalEffectView{slice(literals_, r.cond_begin, r.cond_end),
-                                 slice(fact_lists_, r.add_begin, r.add_end), slice(fact_lists_, r.del_begin, r.del_end),
-                                 owner};
+    return ConditionalEffectView{slice(literals_, r.cond_begin, r.cond_end), slice(fact_lists_, r.add_begin, r.add_end),
+                                 slice(fact_lists_, r.del_begin, r.del_end), owner};
   }
   // The k-th changed value over the operator's value-map entries, in order.
   k -= o.num_explicit;
@@ -67,10 +66,10 @@ std::span<const std::uint32_t> Task::value_map(ValueMapId id) const {
 std::size_t Task::memory_bytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   std::size_t total = sizeof(Task) + bytes(facts_) + bytes(atoms_) + bytes(variables_) + bytes(names_) +
-                      bytes(arguments_) + bytes(literals_) + bytes(fact_lists_) + bytes(operators_) +
-                      bytes(effects_) + bytes(axioms_) + bytes(value_maps_) + bytes(value_map_tables_) +
-                      bytes(value_map_changed_) + bytes(value_map_effects_) + bytes(value_map_prefix_) +
-                      bytes(fact_literals_) + bytes(effect_starts_) + bytes(initial_) + bytes(goal_);
+                      bytes(arguments_) + bytes(literals_) + bytes(fact_lists_) + bytes(operators_) + bytes(effects_) +
+                      bytes(axioms_) + bytes(value_maps_) + bytes(value_map_tables_) + bytes(value_map_changed_) +
+                      bytes(value_map_effects_) + bytes(value_map_prefix_) + bytes(fact_literals_) +
+                      bytes(effect_starts_) + bytes(initial_) + bytes(goal_);
   for (const FactInfo& f : facts_) total += f.name.capacity();
   for (const Variable& v : variables_) total += v.name.capacity() + bytes(v.facts);
   for (const std::string& s : names_) total += s.capacity();
@@ -241,9 +240,13 @@ void TaskBuilder::add_conditional_effect(std::span<const Literal> condition, std
 }
 
 std::size_t TaskBuilder::VectorHash::operator()(const std::vector<std::uint32_t>& v) const noexcept {
-  std::uint64_t h = 0x9e3779b97f4a7c15ULL;
-  for (std::uint32_t x : v) h = (h ^ x) * 0x100000001b3ULL + (h >> 29);
-  return static_cast<std::size_t>(h);
+  std::uint64_t h = 0x9e3779b97f4a7c15ULL ^ v.size();
+  for (std::uint32_t x : v) {
+    h = (h ^ x) * 0xbf58476d1ce4e5b9ULL;
+    h ^= h >> 31;
+  }
+  h = (h ^ (h >> 30)) * 0x94d049bb133111ebULL;
+  return static_cast<std::size_t>(h ^ (h >> 31));
 }
 
 ValueMapId TaskBuilder::add_value_map(std::span<const std::uint32_t> to) {
@@ -337,7 +340,8 @@ Task TaskBuilder::finish() {
       add_variable(task_.facts_[f].name, {f}, /*has_none_value=*/true);
   }
   for (const ValueMapEffect& e : task_.value_map_effects_) {
-    if (e.variable >= task_.variables_.size()) throw std::logic_error("task: a value map names a variable out of range");
+    if (e.variable >= task_.variables_.size())
+      throw std::logic_error("task: a value map names a variable out of range");
     const Variable& variable = task_.variables_[e.variable];
     const std::span<const std::uint32_t> to = task_.value_map(e.map);
     if (variable.derived || to.size() != variable.domain_size())

@@ -19,6 +19,7 @@ struct GroundCommandOptions {
   bool json = false;
   bool no_mutex = false;
   bool no_merge = false;
+  bool no_value_maps = false;
 };
 
 /// The parser reports refused constructs as "... is not supported"; those exit 3, other errors 2.
@@ -53,6 +54,7 @@ int run_ground(const GroundCommandOptions& options) {
   task::GroundingOptions grounding;
   grounding.find_mutex_groups = !options.no_mutex;
   grounding.merge_duplicate_operators = !options.no_merge;
+  grounding.value_maps = !options.no_value_maps;
   task::GroundingStatistics statistics;
   std::optional<task::Task> grounded;
   try {
@@ -89,6 +91,12 @@ int run_ground(const GroundCommandOptions& options) {
                        {"state_bits", state_bits},
                        {"operators", t.num_operators()},
                        {"conditional_effects", t.num_conditional_effects()},
+                       {"explicit_conditional_effects", t.num_explicit_effects()},
+                       {"value_map_effects", t.num_value_map_effects()},
+                       {"value_map_lists", t.num_value_map_lists()},
+                       {"stored_value_map_effects", t.num_stored_value_map_effects()},
+                       {"value_maps", t.num_value_maps()},
+                       {"task_bytes", t.memory_bytes()},
                        {"axioms", t.num_axioms()},
                        {"axiom_layers", t.num_axiom_layers()},
                        {"goal_literals", t.goal().size()},
@@ -119,7 +127,12 @@ int run_ground(const GroundCommandOptions& options) {
   std::cout << "\n";
   std::cout << "operators: " << t.num_operators() << " (" << statistics.pruned_operators << " pruned, "
             << statistics.duplicate_operators << " duplicates merged)\n";
-  std::cout << "conditional effects: " << t.num_conditional_effects() << "\n";
+  std::cout << "conditional effects: " << t.num_conditional_effects() << " (" << t.num_explicit_effects()
+            << " explicit, the rest from value maps)\n";
+  std::cout << "value maps: " << t.num_value_map_effects() << " (variable, map) entries over the operators, "
+            << t.num_stored_value_map_effects() << " stored in " << t.num_value_map_lists() << " lists, "
+            << t.num_value_maps() << " distinct tables\n";
+  std::cout << "task memory: " << t.memory_bytes() << " bytes\n";
   std::cout << "axioms: " << t.num_axioms() << " in " << t.num_axiom_layers() << " layers\n";
   std::cout << "goal literals: " << t.goal().size() << "\n";
   std::cout << "action costs: " << (t.has_action_costs() ? "yes" : "no") << "\n";
@@ -141,6 +154,8 @@ Command ground_command() {
             app.add_flag("--json", options->json, "print the statistics as JSON");
             app.add_flag("--no-mutex", options->no_mutex, "skip the mutex analysis (every fact a binary variable)");
             app.add_flag("--no-merge", options->no_merge, "keep operators that duplicate another one");
+            app.add_flag("--no-value-maps", options->no_value_maps,
+                         "ground shift effects one conditional effect per instance, not as value maps");
             return [options]() -> int { return run_ground(*options); };
           }};
 }

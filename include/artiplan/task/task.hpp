@@ -73,9 +73,9 @@ struct OperatorView {
   std::string_view name;                   ///< the action's name
   std::span<const std::string> arguments;  ///< the objects it was grounded with
   std::span<const Literal> precondition;
-  std::span<const FactId> add;  ///< unconditional adds
-  std::span<const FactId> del;  ///< unconditional deletes
-  EffectId first_effect = 0;    ///< conditional effects are first_effect .. first_effect+num_effects-1
+  std::span<const FactId> add;    ///< unconditional adds
+  std::span<const FactId> del;    ///< unconditional deletes
+  EffectId first_effect = 0;      ///< conditional effects are first_effect .. first_effect+num_effects-1
   std::uint32_t num_effects = 0;  ///< explicit ones first, then the expansion of value_maps
   std::uint32_t num_explicit_effects = 0;
   /// The value maps of the operator; operators that move the same variables the same way share one list.
@@ -164,14 +164,14 @@ class Task {
     std::uint32_t pre_begin, pre_end;
     std::uint32_t add_begin, add_end;
     std::uint32_t del_begin, del_end;
-    EffectId first_effect;            // numbered by finish()
-    std::uint32_t explicit_begin;     // into effects_
+    EffectId first_effect;         // numbered by finish()
+    std::uint32_t explicit_begin;  // into effects_
     std::uint32_t num_explicit;
     std::uint32_t maps_begin, maps_end;  // into value_map_effects_
     std::int64_t cost;
   };
   struct ValueMapRecord {
-    std::uint32_t table_begin, size;      // into value_map_tables_
+    std::uint32_t table_begin, size;           // into value_map_tables_
     std::uint32_t changed_begin, changed_end;  // into value_map_changed_: the values a with to[a] != a
   };
   struct EffectRecord {
@@ -204,9 +204,10 @@ class Task {
   std::vector<std::uint32_t> value_map_tables_;
   std::vector<std::uint32_t> value_map_changed_;
   std::vector<ValueMapEffect> value_map_effects_;
-  std::vector<std::uint32_t> value_map_prefix_;  // per entry of value_map_effects_ (and one past): changed values before
-  std::vector<Literal> fact_literals_;           // the positive literal of each fact (conditions of expanded effects)
-  std::vector<EffectId> effect_starts_;          // per operator: first_effect (for finding an effect's owner)
+  std::vector<std::uint32_t>
+      value_map_prefix_;                 // per entry of value_map_effects_ (and one past): changed values before
+  std::vector<Literal> fact_literals_;   // the positive literal of each fact (conditions of expanded effects)
+  std::vector<EffectId> effect_starts_;  // per operator: first_effect (for finding an effect's owner)
   std::size_t num_effect_ids_ = 0;
   std::size_t num_value_map_effects_ = 0;
   std::size_t num_value_map_lists_ = 0;

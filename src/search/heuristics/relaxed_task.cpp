@@ -68,7 +68,14 @@ RelaxedTask::RelaxedTask(const task::Task& task, bool unit_costs, bool share_eff
     if (view.num_effects == 0) continue;
     if (share_effects) {
       key.assign({static_cast<std::uint32_t>(costs_[o]), static_cast<std::uint32_t>(costs_[o] >> 32)});
-      for (std::uint32_t i = 0; i < view.num_effects; ++i) {
+      // Value maps: operators with equal lists share one stored list, so its position identifies it.
+      key.push_back(narrow(view.value_maps.size()));
+      if (!view.value_maps.empty()) {
+        const auto position = static_cast<std::uint64_t>(view.value_maps.data() - task.op(0).value_maps.data());
+        key.push_back(static_cast<std::uint32_t>(position));
+        key.push_back(static_cast<std::uint32_t>(position >> 32));
+      }
+      for (std::uint32_t i = 0; i < view.num_explicit_effects; ++i) {
         const task::ConditionalEffectView effect = task.effect(view.first_effect + i);
         key.push_back(narrow(effect.condition.size()));
         for (const task::Literal& l : effect.condition) key.push_back(l.fact * 2U + (l.positive ? 1U : 0U));
