@@ -69,6 +69,28 @@ TEST_P(Refinement, BringsCornersCloserToTheTruth) {
 
 INSTANTIATE_TEST_SUITE_P(Lens, Refinement, ::testing::Values(0.0, -0.3, 0.3));
 
+// Every family's layout (tagStandard41h12 has code bits outside its black square) is modelled from its own image.
+class FamilyRefinement : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(FamilyRefinement, BringsCornersCloserToTheTruth) {
+  CameraDescription camera = load_camera_description(testing::data_path("camera_tilted.json"));
+  const std::vector<PlacedTag> tags{{1, 0.0, 0.0, 12, 0.05}, {2, -0.25, 0.15, 40, 0.05}, {3, 0.25, -0.15, -70, 0.05}};
+  Scene scene;
+  scene.tag_family = GetParam();
+  add_placed_tags(scene, tags);
+  RenderOptions render = testing::quick_render(3, 5);
+  render.blur_sigma_px = 0.6;
+  const cv::Mat image = render_scene(scene, camera, render);
+  const std::vector<TagDetection> detected = TagDetector(GetParam()).detect(image);
+  ASSERT_EQ(detected.size(), tags.size());
+  std::vector<TagDetection> refined = detected;
+  for (const CornerFit& fit : refine_tag_corners(image, GetParam(), camera, refined)) EXPECT_TRUE(fit.refined);
+  const double before = corner_error(detected, tags, camera), after = corner_error(refined, tags, camera);
+  EXPECT_LT(after, 0.7 * before) << "detector " << before << " px, refined " << after << " px";
+}
+
+INSTANTIATE_TEST_SUITE_P(Families, FamilyRefinement, ::testing::Values("tag25h9", "tagStandard41h12"));
+
 TEST(Refinement, KeepsTheDetectorsCornersOfATagAtTheImageBorder) {
   const CameraDescription camera = testing::small_camera();
   Scene scene;
