@@ -4,7 +4,7 @@
 // orientation noise.
 //
 //   perception_accuracy [--scenes N] [--granularity DEG] [--max-tilt DEG] [--max-k1 K] [--seed S] [--trials T]
-//                       [--out DIR]
+//                       [--reference-size M] [--no-refinement] [--out DIR]
 // Prints markdown tables; with --out also writes accuracy.md, noise_study.md, noise_study.svg and example scenes
 // there.
 
