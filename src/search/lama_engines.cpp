@@ -68,7 +68,8 @@ Outcome run_anytime(const EngineInput& in, Outcome first) {
     share.time_seconds = in.guard.remaining() / 2;
     LimitGuard guard(share, observer, in.guard.statistics());
     guard.retained_bytes = in.guard.retained_bytes;
-    const EngineInput bounded{in.task, in.generator, in.options, guard, in.context};
+    const EngineSettings astar_scp_defaults;  // astar-scp declares no options
+    const EngineInput bounded{in.task, in.generator, in.options, guard, in.context, astar_scp_defaults};
     Outcome last = run_astar_scp(bounded, best.cost);
     const bool optimal = last.status == Status::solved || last.status == Status::unsolvable;
     improve(std::move(last));

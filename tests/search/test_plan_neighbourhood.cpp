@@ -16,13 +16,14 @@ namespace {
 struct Harness {
   explicit Harness(const task::Task& task)
       : compiled(task), generator(compiled), guard(options.limits, nullptr, statistics), context(compiled, generator) {}
-  detail::EngineInput input() { return {compiled, generator, options, guard, context}; }
+  detail::EngineInput input() { return {compiled, generator, options, guard, context, settings}; }
 
   SearchOptions options;
   Statistics statistics;
   detail::CompiledTask compiled;
   detail::SuccessorGenerator generator;
   detail::LimitGuard guard;
+  detail::EngineSettings settings;  // improve_plan reads no engine option
   detail::SearchContext context;
 };
 

@@ -91,7 +91,9 @@ TEST_P(ArticulatedValueMaps, ShiftsBecomeValueMapsOfTheSameTask) {
   EXPECT_EQ(t.num_explicit_effects(), 0U) << "every conditional effect of the encoding is a shift";
   EXPECT_GT(t.num_conditional_effects(), 0U);
   // Operators that turn the same joints the same way share one stored list, and the tables are few.
-  if (m.angle_parameters) EXPECT_LT(t.num_stored_value_map_effects(), t.num_value_map_effects());
+  if (m.angle_parameters) {
+    EXPECT_LT(t.num_stored_value_map_effects(), t.num_value_map_effects());
+  }
   EXPECT_LE(t.num_value_maps(), 2U);  // one step up, one step down
   expect_rotation_maps(t);
   expect_same_task(t, without_value_maps(m.domain, m.problem));
