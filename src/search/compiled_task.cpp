@@ -46,6 +46,11 @@ CompiledTask::CompiledTask(const task::Task& t) : task(t) {
     num_atoms += domain_size[v];
   }
   layout = StateLayout(domain_size);
+  atom_fact.assign(num_atoms, no_fact);
+  for (std::size_t v = 0; v < num_vars; ++v) {
+    const std::vector<task::FactId>& facts = task.variable(static_cast<task::VariableId>(v)).facts;
+    for (std::size_t i = 0; i < facts.size(); ++i) atom_fact[atom_offset[v] + i] = facts[i];
+  }
 
   auto atom_of = [&](task::FactId f) {
     const task::FactInfo& info = task.fact(f);

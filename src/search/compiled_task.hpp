@@ -73,6 +73,10 @@ class CompiledTask {
   std::vector<std::uint32_t> none_value;   // domain_size when the variable has no "none" value
   std::vector<std::uint32_t> atom_offset;  // atom index of (var, value) = atom_offset[var] + value
   std::uint32_t num_atoms = 0;
+  /// The fact of each atom (var, value), or no_fact for a "none" value: decoding a packed state reads this
+  /// flat table instead of the task's variables.
+  static constexpr task::FactId no_fact = ~task::FactId{0};
+  std::vector<task::FactId> atom_fact;
 
   std::vector<Condition> conditions;
   std::vector<Assignment> atoms;
@@ -88,7 +92,7 @@ class CompiledTask {
   std::vector<Condition> goal;
   std::vector<Word> initial_state;
 
-  std::size_t num_shift_groups = 0;       // statistics of the compilation
+  std::size_t num_shift_groups = 0;  // statistics of the compilation
   std::size_t num_shifted_effects = 0;
 
   [[nodiscard]] std::span<const Condition> span(Range r) const { return {conditions.data() + r.begin, r.size()}; }

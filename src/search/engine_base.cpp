@@ -178,10 +178,10 @@ std::int64_t SearchBase::plan_cost(const std::vector<std::uint32_t>& plan) const
 
 void collect_true_facts(const CompiledTask& task, const Word* state, std::vector<task::FactId>& out) {
   out.clear();
-  for (std::uint32_t v = 0; v < task.domain_size.size(); ++v) {
-    const std::uint32_t value = task.layout.get(state, v);
-    const task::Variable& var = task.task.variable(v);
-    if (value < var.facts.size()) out.push_back(var.facts[value]);
+  const auto num_vars = static_cast<std::uint32_t>(task.domain_size.size());
+  for (std::uint32_t v = 0; v < num_vars; ++v) {
+    const task::FactId f = task.atom_fact[task.atom_offset[v] + task.layout.get(state, v)];
+    if (f != CompiledTask::no_fact) out.push_back(f);
   }
 }
 
