@@ -50,7 +50,9 @@ struct Part {
 task::Task build_part(const task::Task& task, const Part& part, std::vector<task::FactId>& fact_map) {
   task::TaskBuilder builder;
   for (task::VariableId v : part.variables)
-    for (task::FactId f : task.variable(v).facts) fact_map[f] = builder.add_fact(task.fact(f).name, task.atom(f).predicate, task.atom(f).arguments, task.fact(f).derived);
+    for (task::FactId f : task.variable(v).facts)
+      fact_map[f] =
+          builder.add_fact(task.fact(f).name, task.atom(f).predicate, task.atom(f).arguments, task.fact(f).derived);
   for (task::VariableId v : part.variables) {
     const task::Variable& var = task.variable(v);
     std::vector<task::FactId> facts;
@@ -109,17 +111,26 @@ std::optional<SearchResult> solve_by_parts(const task::Task& task, const SearchO
     const task::OperatorView op = task.op(o);
     std::int64_t anchor = -1;
     auto join = [&](task::FactId f) {
-      if (anchor < 0) anchor = var_of(f);
-      else sets.unite(static_cast<std::uint32_t>(anchor), var_of(f));
+      if (anchor < 0)
+        anchor = var_of(f);
+      else
+        sets.unite(static_cast<std::uint32_t>(anchor), var_of(f));
     };
     for (const task::Literal& l : op.precondition) join(l.fact);
     for (task::FactId f : op.add) join(f);
     for (task::FactId f : op.del) join(f);
-    for (task::EffectId e = op.first_effect; e < op.first_effect + op.num_effects; ++e) {
+    for (task::EffectId e = op.first_effect; e < op.first_effect + op.num_explicit_effects; ++e) {
       const task::ConditionalEffectView effect = task.effect(e);
       for (const task::Literal& l : effect.condition) join(l.fact);
       for (task::FactId f : effect.add) join(f);
       for (task::FactId f : effect.del) join(f);
+    }
+    // A value map's expanded effects read and write its variable only: join it once, without expanding them.
+    for (const task::ValueMapEffect& shift : op.value_maps) {
+      const std::span<const std::uint32_t> to = task.value_map(shift.map);
+      bool moves = false;
+      for (std::uint32_t a = 0; a < to.size() && !moves; ++a) moves = to[a] != a;
+      if (moves) join(task.variable(shift.variable).facts.front());
     }
     op_anchor[o] = anchor;
   }
@@ -179,8 +190,8 @@ std::optional<SearchResult> solve_by_parts(const task::Task& task, const SearchO
     s.peak_memory_bytes = std::max(s.peak_memory_bytes, r.statistics.peak_memory_bytes);
     if (r.status != Status::solved) {
       total.status = r.status;
-      total.message = "independent part " + std::to_string(index) + " of " + std::to_string(goal_parts) + ": " +
-                      r.message;
+      total.message =
+          "independent part " + std::to_string(index) + " of " + std::to_string(goal_parts) + ": " + r.message;
       total.plan.clear();
       break;
     }
@@ -189,8 +200,7 @@ std::optional<SearchResult> solve_by_parts(const task::Task& task, const SearchO
     if (index == 1) total.engine = r.engine;
   }
   if (total.status == Status::solved && options.observer != nullptr) options.observer->on_plan(total.plan, total.cost);
-  total.statistics.search_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  total.statistics.search_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   total.statistics.total_seconds = total.statistics.search_seconds;
   if (options.observer != nullptr)
     options.observer->on_message("solved as " + std::to_string(goal_parts) + " independent parts (of " +
