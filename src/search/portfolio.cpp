@@ -41,11 +41,17 @@ Outcome run_auto(const EngineInput& in) {
   std::vector<Stage> stages;
   // A goal agenda of several stages means goals that must be reached in order (the conditional articulated
   // model): the agenda engine solves those fastest, so it runs first, alone, for a slice long enough for the
-  // largest such tasks measured (50 joints at 30 degrees: 0.2 s of search). If that is not enough it joins the
+  // largest such tasks measured. If that is not enough it joins the
   // interleaved stages, starting again (what its first slice found is not kept).
   Outcome first;
   if (in.context.goal_agenda().size() > 1) {
-    first = agenda_first_slice(in, 1.0);
+    // The agenda's search grows with operators x stages (1000 joints at 30 degrees: 24 000 operators, 1000
+    // stages, 1-4 s); the slice grows with it, so that the other stages' relaxed tasks are not built for
+    // nothing on such tasks. It never takes more than half of a finite limit.
+    const double work =
+        static_cast<double>(in.task.operators.size()) * static_cast<double>(in.context.goal_agenda().size());
+    const double slice = std::min(1.0 + 2e-7 * work, std::max(1.0, in.guard.remaining() / 2));
+    first = agenda_first_slice(in, slice);
     const bool decided = first.status == Status::solved || first.status == Status::memory_limit ||
                          (first.status == Status::unsolvable && first.complete);
     if (decided || !(in.guard.remaining() > 0)) return first;
