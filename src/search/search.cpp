@@ -107,6 +107,16 @@ SearchResult run_engine(const task::Task& task, const SearchOptions& options, co
   });
 }
 
+// Whether the product of the variables' domain sizes is at most `bound` (every state of the task, reachable or not).
+bool state_space_at_most(const task::Task& task, std::uint64_t bound) {
+  std::uint64_t states = 1;
+  for (const task::Variable& v : task.variables()) {
+    states *= v.domain_size();
+    if (states > bound) return false;
+  }
+  return true;
+}
+
 // The refusal for an engine that cannot take these options or this task; empty if it can.
 std::string refusal_reason(const EngineSpec& spec, const task::Task& task, const SearchOptions& options) {
   if (std::string problem = check_engine_options(spec.info.name, options.engine_options); !problem.empty())
@@ -137,9 +147,15 @@ SearchResult solve_with(const EngineSpec& spec, const task::Task& task, const Se
   if (std::string problem = refusal_reason(spec, task, options); !problem.empty())
     return refuse(spec.info.name, std::move(problem));
   if (options.decompose && !options.pruner) {
-    if (auto split = solve_by_parts(
-            task, options, [&](const task::Task& part, const SearchOptions& o) { return run_engine(part, o, spec); }))
-      return *split;
+    // `auto` solves a part whose whole state space is tiny by breadth-first search: it is optimal, and cheaper
+    // than starting the portfolio once per part (the basic articulated model splits into one part per joint).
+    const EngineSpec* bfs = spec.info.name == "auto" ? find_spec("bfs") : nullptr;
+    auto solve_part = [&](const task::Task& part, const SearchOptions& o) {
+      if (bfs != nullptr && !part.has_action_costs() && state_space_at_most(part, 4096))
+        return run_engine(part, o, *bfs);
+      return run_engine(part, o, spec);
+    };
+    if (auto split = solve_by_parts(task, options, solve_part)) return *split;
   }
   return run_engine(task, options, spec);
 }
