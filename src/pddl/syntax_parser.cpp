@@ -212,6 +212,9 @@ Term SyntaxParser::term(bool allow_variables) {
 
 std::vector<Term> SyntaxParser::terms_until_close(bool allow_variables) {
   std::vector<Term> terms;
+  std::size_t names = 0;
+  while (lexed_.tokens[pos_ + names].kind == TokenKind::name) ++names;
+  terms.reserve(names);
   while (!at_close()) terms.push_back(term(allow_variables));
   return terms;
 }

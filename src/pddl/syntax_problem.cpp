@@ -31,6 +31,11 @@ void SyntaxParser::problem_section(Problem& problem) {
   } else if (keyword == ":objects") {
     append(problem.objects, typed_list(ListKind::objects));
   } else if (keyword == ":init") {
+    std::size_t elements = 0;  // the facts to come, counted by jumping from each '(' to its partner
+    for (std::size_t k = pos_; k < lexed_.tokens.size() && lexed_.tokens[k].kind == TokenKind::open;
+         k = lexed_.tokens[k].match + std::size_t{1})
+      ++elements;  // an unpaired '(' is paired with the end token, which ends the count
+    problem.init.reserve(problem.init.size() + elements);
     while (!at_close()) {
       // An error in one initial fact skips just that fact.
       const auto element_open = static_cast<std::uint32_t>(pos_);

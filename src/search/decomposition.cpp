@@ -44,10 +44,12 @@ struct Part {
   std::vector<task::VariableId> variables;
   std::vector<task::OperatorId> operators;
   std::vector<task::AxiomId> axioms;
-  bool has_goal = false;
+  std::vector<std::uint32_t> goal_literals;  // indices into the task's goal, in its order
 };
 
-task::Task build_part(const task::Task& task, const Part& part, std::vector<task::FactId>& fact_map) {
+/// The part as a task of its own; `fact_map` (all -1 on entry) maps the task's facts to the part's.
+task::Task build_part(const task::Task& task, const Part& part, const std::vector<bool>& initially_true,
+                      std::vector<task::FactId>& fact_map) {
   task::TaskBuilder builder;
   for (task::VariableId v : part.variables)
     for (task::FactId f : task.variable(v).facts)
@@ -84,13 +86,14 @@ task::Task build_part(const task::Task& task, const Part& part, std::vector<task
     const task::AxiomView axiom = task.axiom(a);
     builder.add_axiom(fact_map[axiom.head], literals(axiom.body), axiom.layer);
   }
+  // Per variable and per goal literal of the part only: a task of many small parts stays linear.
   std::vector<task::FactId> initial;
-  for (task::FactId f : task.initial_facts())
-    if (fact_map[f] != task::FactId(-1)) initial.push_back(fact_map[f]);
+  for (task::VariableId v : part.variables)
+    for (task::FactId f : task.variable(v).facts)
+      if (initially_true[f]) initial.push_back(fact_map[f]);
   builder.set_initial(std::move(initial));
   std::vector<task::Literal> goal;
-  for (const task::Literal& l : task.goal())
-    if (fact_map[l.fact] != task::FactId(-1)) goal.push_back({fact_map[l.fact], l.positive});
+  for (std::uint32_t k : part.goal_literals) goal.push_back({fact_map[task.goal()[k].fact], task.goal()[k].positive});
   builder.set_goal(std::move(goal));
   builder.set_action_costs(task.has_action_costs());
   builder.set_names(task.domain_name(), task.problem_name());
@@ -156,21 +159,25 @@ std::optional<SearchResult> solve_by_parts(const task::Task& task, const SearchO
     if (op_anchor[o] >= 0) parts[part_of_var[op_anchor[o]]].operators.push_back(o);
   for (task::AxiomId a = 0; a < task.num_axioms(); ++a)
     parts[part_of_var[var_of(task.axiom(a).head)]].axioms.push_back(a);
-  for (const task::Literal& l : task.goal()) parts[part_of_var[var_of(l.fact)]].has_goal = true;
+  for (std::uint32_t k = 0; k < task.goal().size(); ++k)
+    parts[part_of_var[var_of(task.goal()[k].fact)]].goal_literals.push_back(k);
 
   SearchResult total;
   total.status = Status::solved;
   total.engine = options.engine;
   PartObserver observer(options.observer);
   std::size_t goal_parts = 0;
-  for (const Part& p : parts) goal_parts += p.has_goal ? 1 : 0;
+  for (const Part& p : parts) goal_parts += p.goal_literals.empty() ? 0 : 1;
   std::size_t index = 0;
   std::vector<task::FactId> fact_map(task.num_facts(), task::FactId(-1));
+  std::vector<bool> initially_true(task.num_facts(), false);
+  for (task::FactId f : task.initial_facts()) initially_true[f] = true;
   for (const Part& part : parts) {
-    if (!part.has_goal) continue;
+    if (part.goal_literals.empty()) continue;
     ++index;
-    std::fill(fact_map.begin(), fact_map.end(), task::FactId(-1));
-    const task::Task sub = build_part(task, part, fact_map);
+    const task::Task sub = build_part(task, part, initially_true, fact_map);
+    for (task::VariableId v : part.variables)
+      for (task::FactId f : task.variable(v).facts) fact_map[f] = task::FactId(-1);
     SearchOptions sub_options = options;
     sub_options.decompose = false;
     sub_options.observer = &observer;

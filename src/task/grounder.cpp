@@ -96,6 +96,13 @@ ValueMaps value_maps(const detail::GroundTask& g, const std::vector<detail::Mute
 Task build_task(const detail::LiftedTask& lifted, const detail::AtomTable& table, const detail::GroundTask& g,
                 const std::vector<detail::MutexGroup>& groups) {
   TaskBuilder b;
+  std::size_t fact_arguments = 0;
+  for (const std::uint32_t atom : g.fact_atom) fact_arguments += table.arg_span(atom).size();
+  std::size_t operator_arguments = 0;
+  for (const detail::GroundTask::Operator& op : g.operators)
+    operator_arguments += lifted.actions[op.action].num_parameters;
+  b.reserve(g.fact_atom.size(), g.operators.size(), fact_arguments + operator_arguments, g.literals.size(),
+            g.lists.size());
   std::vector<std::string> arguments;
   for (std::size_t f = 0; f < g.fact_atom.size(); ++f) {
     const std::uint32_t atom = g.fact_atom[f];
@@ -112,7 +119,7 @@ Task build_task(const detail::LiftedTask& lifted, const detail::AtomTable& table
     arguments.clear();
     const std::uint32_t* binding = table.args(op.atom);
     for (std::uint32_t i = 0; i < action.num_parameters; ++i) arguments.push_back(lifted.objects[binding[i]]);
-    b.begin_operator(action.name, arguments, op.cost);
+    b.begin_operator(action.name, std::move(arguments), op.cost);
     for (std::uint32_t k = op.pre_begin; k < op.pre_end; ++k) b.add_precondition(g.literals[k]);
     for (std::uint32_t k = op.add_begin; k < op.add_end; ++k) b.add_effect(g.lists[k], true);
     for (std::uint32_t k = op.del_begin; k < op.del_end; ++k) b.add_effect(g.lists[k], false);

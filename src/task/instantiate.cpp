@@ -10,6 +10,7 @@
 #include "artiplan/task/grounder.hpp"
 #include "task/datalog.hpp"
 #include "task/ground_task.hpp"
+#include "task/hash_index.hpp"
 
 namespace artiplan::task::detail {
 namespace {
@@ -912,15 +913,15 @@ class Instantiator {
     for (const TempEffect& c : canonical_) hash = mix(hash, c.hash);
     hash = mix(hash, maps_begin * 2ULL + maps_end);
     if (options_.merge_duplicate_operators) {
-      auto& same_hash = seen_operators_[hash];
-      for (std::uint32_t other : same_hash) {
-        if (out_.operators[other].maps_begin == maps_begin && out_.operators[other].maps_end == maps_end &&
-            equal_to_stored(other, action_id, cost)) {
-          ++out_.duplicate_operators;
-          return;
-        }
+      const bool duplicate = seen_operators_.find(hash, [&](std::uint32_t other) {
+        return out_.operators[other].maps_begin == maps_begin && out_.operators[other].maps_end == maps_end &&
+               equal_to_stored(other, action_id, cost);
+      });
+      if (duplicate) {
+        ++out_.duplicate_operators;
+        return;
       }
-      same_hash.push_back(static_cast<std::uint32_t>(out_.operators.size()));
+      seen_operators_.insert(hash, static_cast<std::uint32_t>(out_.operators.size()));
     }
 
     GroundTask::Operator op{};
@@ -1021,7 +1022,7 @@ class Instantiator {
   bool derived_decided_ = false;
   std::vector<std::uint32_t> scratch_;
   std::unordered_map<std::string, std::uint64_t> action_names_;
-  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> seen_operators_;
+  HashIndex seen_operators_;  // operator hash -> index into out_.operators
   // scratch buffers of the operator being built
   std::vector<Literal> pre_;
   std::vector<FactId> uadd_, udel_;

@@ -10,6 +10,7 @@
 #include <unordered_set>
 
 #include "artiplan/task/grounder.hpp"
+#include "task/atom_table.hpp"
 
 namespace artiplan::task::detail {
 namespace {
@@ -298,13 +299,14 @@ class Normalizer {
       if (task_.predicates[p].kind == PredicateKind::derived)
         fail(atom.location, "derived predicate '" + atom.predicate + "' cannot be set in :init");
       LiftedAtom ground{p, {}};
-      std::vector<std::uint32_t> key{p};
+      ground.args.reserve(atom.arguments.size());
+      key_.clear();
       for (const pddl::Term& t : atom.arguments) {
         const ObjectId o = known_object(t);
         ground.args.push_back(constant_term(o));
-        key.push_back(o);
+        key_.push_back(o);
       }
-      if (!static_facts_.insert(key).second) continue;  // listed twice
+      if (!static_fact_table(p).insert(p, key_.data()).second) continue;  // listed twice
       task_.init.push_back(std::move(ground));
     }
   }
@@ -355,9 +357,10 @@ class Normalizer {
       if (l.atom.args[0] == l.atom.args[1]) return constant(positive);
       if (ground) return constant(!positive);
     } else if (ground && kind == PredicateKind::fixed) {
-      std::vector<std::uint32_t> key{p};
-      for (Term t : l.atom.args) key.push_back(object_of(t));
-      return constant(static_facts_.count(key) != 0 ? positive : !positive);
+      key_.clear();
+      for (Term t : l.atom.args) key_.push_back(object_of(t));
+      const bool listed = static_fact_table(p).find(p, key_.data()) != AtomTable::npos;
+      return constant(listed ? positive : !positive);
     }
     Formula f;
     f.kind = Formula::Kind::literal;
@@ -732,7 +735,14 @@ class Normalizer {
   std::vector<std::vector<std::uint32_t>> object_types_;
   std::unordered_map<std::string, PredicateId> predicate_index_;
   std::unordered_map<std::string, std::uint32_t> function_index_;
-  std::unordered_set<std::vector<std::uint32_t>, GroundAtomHash> static_facts_;  // every :init atom
+  /// The table of :init atoms, its predicates registered up to `p` (ids as in task_.predicates).
+  AtomTable& static_fact_table(PredicateId p) {
+    while (static_facts_.num_predicates() <= p)
+      static_facts_.add_predicate(task_.predicates[static_facts_.num_predicates()].arity);
+    return static_facts_;
+  }
+  AtomTable static_facts_;          // every :init atom
+  std::vector<std::uint32_t> key_;  // scratch: an atom's object ids
 };
 
 }  // namespace

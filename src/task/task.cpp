@@ -141,6 +141,16 @@ FactId TaskBuilder::add_fact(std::string name, std::string_view predicate, std::
   return id;
 }
 
+void TaskBuilder::reserve(std::size_t facts, std::size_t operators, std::size_t operator_arguments,
+                          std::size_t literals, std::size_t fact_list_entries) {
+  task_.facts_.reserve(facts);
+  task_.atoms_.reserve(facts);
+  task_.operators_.reserve(operators);
+  task_.arguments_.reserve(operator_arguments);
+  task_.literals_.reserve(literals);
+  task_.fact_lists_.reserve(fact_list_entries);
+}
+
 FactId TaskBuilder::add_fact(std::string name, bool derived) {
   task_.atoms_.push_back(Task::AtomRecord{std::numeric_limits<std::uint32_t>::max(), 0, 0});
   FactInfo info;

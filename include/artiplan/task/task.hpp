@@ -225,6 +225,10 @@ class Task {
 /// was not put in any variable becomes a binary variable of its own.
 class TaskBuilder {
  public:
+  /// Capacity hints (a builder that knows the task's size avoids regrowing its arrays); optional.
+  void reserve(std::size_t facts, std::size_t operators, std::size_t operator_arguments, std::size_t literals,
+               std::size_t fact_list_entries);
+
   FactId add_fact(std::string name, bool derived = false);
   /// A fact with its ground atom (see Task::atom); `name` is the printable form.
   FactId add_fact(std::string name, std::string_view predicate, std::span<const std::string> arguments,
