@@ -151,6 +151,7 @@ int run_solve(const SolveOptions& options) {
                          {"total_seconds", outcome.timings.total_seconds},
                          {"peak_memory_bytes", s.peak_memory_bytes},
                          {"peak_resident_bytes", s.peak_resident_bytes},
+                         {"process_peak_resident_bytes", process_peak_resident_bytes()},
                          {"states", s.states},
                          {"bytes_per_state", s.bytes_per_state},
                          {"bytes_per_node", s.bytes_per_node},

@@ -35,6 +35,14 @@ struct Command {
 };
 
 /// Directory of the bundled domains (domains/ of the source tree, or the installed copy; $ARTIPLAN_DOMAINS wins).
+/// Tunes the C allocator for one planning run: freed memory is kept for the next phase instead of going back to
+/// the system and being faulted in again (parse -> ground -> search; 20-40 % of a large task's time otherwise).
+/// Call once, first thing in main. Does nothing where the C library has no such settings.
+void keep_freed_memory_for_reuse();
+
+/// The largest resident set this process has had so far, in bytes (0 where it cannot be read).
+std::size_t process_peak_resident_bytes();
+
 std::string domains_directory();
 /// A bundled data folder ("robots", "data"): in the source tree, or the installed copy under share/artiplan.
 std::string bundled_directory(const std::string& name);

@@ -44,6 +44,7 @@ int hand_on(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  artiplan::cli::keep_freed_memory_for_reuse();
 #ifdef ARTIPLAN_HAVE_ROBOT_SIDE
   if (argc > 1)
     for (std::string_view command : robot_side_commands)
