@@ -655,6 +655,22 @@ class Instantiator {
     return true;
   }
 
+  /// One instance of a shift effect's (deleted, added) atom pair under a binding: the pair, or why there is none.
+  enum class ShiftInstance {
+    never_holds,  // the deleted atom is never true: the instance does nothing
+    no_target,    // the added atom cannot hold: the effect is no map
+    same_fact,    // deletes and re-adds one fact: nothing happens
+    pair,
+  };
+  ShiftInstance shift_instance(const LiftedAtom& from, const LiftedAtom& to, const std::uint32_t* binding,
+                               std::uint32_t& from_atom, std::uint32_t& to_atom) {
+    from_atom = find_atom(from, binding);
+    if (from_atom == AtomTable::npos || status_[from_atom] >= always_false) return ShiftInstance::never_holds;
+    to_atom = find_atom(to, binding);
+    if (to_atom == AtomTable::npos || status_[to_atom] >= always_false) return ShiftInstance::no_target;
+    return from_atom == to_atom ? ShiftInstance::same_fact : ShiftInstance::pair;
+  }
+
   /// Index into shift_lists_ of the effect's fact maps, or -1 when they are not maps.
   std::int64_t ground_shift(const LiftedEffect& effect, const EffectPlan& plan, std::uint32_t* binding) {
     if (plan.split) return ground_split_shift(effect, plan, binding);
@@ -665,14 +681,11 @@ class Instantiator {
     bool ok = true;
     auto found = [&](const std::uint32_t* b) {
       if (!ok) return;
-      const std::uint32_t from_atom = find_atom(from, b);
-      if (from_atom == AtomTable::npos || status_[from_atom] >= always_false) return;  // never holds
-      const std::uint32_t to_atom = find_atom(to, b);
-      if (to_atom == AtomTable::npos || status_[to_atom] >= always_false) {
-        ok = false;
-        return;
-      }
-      if (from_atom == to_atom) return;  // deletes and re-adds the same fact: nothing happens
+      std::uint32_t from_atom = 0;
+      std::uint32_t to_atom = 0;
+      const ShiftInstance kind = shift_instance(from, to, b, from_atom, to_atom);
+      ok = kind != ShiftInstance::no_target;
+      if (kind != ShiftInstance::pair) return;
       std::vector<std::uint32_t> family;
       const std::uint32_t* args = table_.args(from_atom);
       for (std::size_t i = 0; i < from.args.size(); ++i)
@@ -735,14 +748,11 @@ class Instantiator {
     bool ok = true;
     auto found = [&](const std::uint32_t* b) {
       if (!ok) return;
-      const std::uint32_t from_atom = find_atom(from, b);
-      if (from_atom == AtomTable::npos || status_[from_atom] >= always_false) return;  // never holds
-      const std::uint32_t to_atom = find_atom(to, b);
-      if (to_atom == AtomTable::npos || status_[to_atom] >= always_false) {
-        ok = false;
-        return;
-      }
-      if (from_atom != to_atom) pairs.emplace_back(status_[from_atom], status_[to_atom]);
+      std::uint32_t from_atom = 0;
+      std::uint32_t to_atom = 0;
+      const ShiftInstance kind = shift_instance(from, to, b, from_atom, to_atom);
+      ok = kind != ShiftInstance::no_target;
+      if (kind == ShiftInstance::pair) pairs.emplace_back(status_[from_atom], status_[to_atom]);
     };
     datalog_.enumerate(plan.value_plan, plan.value_body, plan.value_filters, binding, found);
     if (!ok) return -1;
