@@ -40,6 +40,9 @@ option(ARTIPLAN_WITH_PERCEPTION "Build artiplan::perception (OpenCV + AprilTag)"
 option(ARTIPLAN_WITH_ROBOT "Build artiplan::robot (Eigen + urdfdom + FCL + OMPL)" ${_have_robot})
 
 set(ARTIPLAN_WARNINGS -Wall -Wextra -Wpedantic)
+# For the tests' own code, which runs only briefly: -O1 in Release saves a fifth of its compile time; the libraries
+# it calls keep the build type's optimisation. (Not for plan-solve: at -O1 its start-up is 10 % slower.)
+set(ARTIPLAN_TEST_CODE_OPTIONS $<$<CONFIG:Release>:-O1>)
 # g++ 12 reports -Wrestrict inside libstdc++'s own std::string concatenation at -O2 (GCC bug 105329, fixed in
 # 13): a false positive in the standard headers, not in our code.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)

@@ -16,7 +16,7 @@ function(artiplan_tests module)
   add_executable(artiplan_${module}_tests ${test_sources})
   target_link_libraries(artiplan_${module}_tests PRIVATE ${ARG_DEPENDS} GTest::gtest_main GTest::gmock)
   target_include_directories(artiplan_${module}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
-  target_compile_options(artiplan_${module}_tests PRIVATE ${ARTIPLAN_WARNINGS})
+  target_compile_options(artiplan_${module}_tests PRIVATE ${ARTIPLAN_WARNINGS} ${ARTIPLAN_TEST_CODE_OPTIONS})
   target_compile_definitions(artiplan_${module}_tests PRIVATE
       ARTIPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ARTIPLAN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
       ARTIPLAN_BINARY_DIR="${PROJECT_BINARY_DIR}")

@@ -3,7 +3,7 @@ file(GLOB cli_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(cli_test_sources)
   add_executable(artiplan_cli_tests ${cli_test_sources})
   target_link_libraries(artiplan_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
-  target_compile_options(artiplan_cli_tests PRIVATE ${ARTIPLAN_WARNINGS})
+  target_compile_options(artiplan_cli_tests PRIVATE ${ARTIPLAN_WARNINGS} ${ARTIPLAN_TEST_CODE_OPTIONS})
   target_compile_definitions(artiplan_cli_tests PRIVATE PLAN_SOLVE="$<TARGET_FILE:plan-solve>"
       ARTIPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ARTIPLAN_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
       $<$<BOOL:${ARTIPLAN_WITH_PERCEPTION}>:ARTIPLAN_HAVE_PERCEPTION=1>

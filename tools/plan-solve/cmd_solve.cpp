@@ -23,6 +23,7 @@ struct SolveOptions {
   std::string plan_file;
   bool json = false;
   bool anytime = false;
+  bool whole_task = false;
   /// Engine options as written, (name, value) in the order given: the generated flags, then --option.
   std::vector<std::pair<std::string, std::string>> engine_option_texts;
   std::vector<std::string> generic_options;  ///< --option NAME=VALUE
@@ -114,6 +115,7 @@ int run_solve(const SolveOptions& options) {
   search_options.engine = options.engine;
   search_options.engine_options = std::move(engine_options);
   search_options.anytime = options.anytime;
+  search_options.decompose = !options.whole_task;
   search_options.observer = &observer;
   const Outcome outcome = planner.solve(search_options);
   if (outcome.code == Code::bad_input) return bad_input(options, outcome.message);
@@ -199,6 +201,8 @@ Command solve_command() {
             app.add_flag("--anytime", options->anytime,
                          "any engine: keep improving the plan's cost until the time limit");
             add_engine_option_flags(app, options);
+            app.add_flag("--whole-task", options->whole_task,
+                         "search the task as a whole, not as independent parts (when it splits into some)");
             app.add_option("--option", options->generic_options,
                            "an option of the engine as NAME=VALUE (repeatable); 'plan-solve engines' lists them")
                 ->type_name("NAME=VALUE");
