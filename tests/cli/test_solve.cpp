@@ -38,6 +38,20 @@ TEST(SolveCommand, AnIncompleteEngineGivingUpIsNotCalledUnsolvable) {
   fs::remove(problem);
 }
 
+TEST(SolveCommand, WholeTaskSearchesATaskThatSplitsAsOne) {
+  // The basic model splits into one part per joint; --whole-task plans for all of them at once.
+  const std::string task = "'" + kDomains + "basic-domain.pddl' '" + kDomains + "basic-3joints-90.pddl'";
+  const fs::path plan = fs::temp_directory_path() / ("artiplan-whole-task-" + std::to_string(::getpid()) + ".plan");
+  const auto parts = run_plan_solve("solve " + task);
+  ASSERT_EQ(parts.exit_code, 0) << parts.err;
+  EXPECT_NE(parts.err.find("independent parts"), std::string::npos) << parts.err;
+  const auto whole = run_plan_solve("solve " + task + " --whole-task --plan-file '" + plan.string() + "'");
+  ASSERT_EQ(whole.exit_code, 0) << whole.err;
+  EXPECT_EQ(whole.err.find("independent parts"), std::string::npos) << whole.err;
+  EXPECT_EQ(run_plan_solve("validate " + task + " '" + plan.string() + "'").exit_code, 0);
+  fs::remove(plan);
+}
+
 TEST(SolveCommand, BadPddlIsALocatedErrorWithExitTwo) {
   const fs::path dir = fs::temp_directory_path() / ("artiplan-solve-bad-" + std::to_string(::getpid()));
   fs::create_directories(dir);
