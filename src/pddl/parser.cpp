@@ -12,8 +12,8 @@
 namespace artiplan::pddl {
 namespace {
 
-std::shared_ptr<const SourceFile> make_source(std::string_view text, std::string_view file_name) {
-  return std::make_shared<const SourceFile>(SourceFile{std::string(file_name), std::string(text)});
+std::shared_ptr<const SourceFile> make_source(std::string text, std::string_view file_name) {
+  return std::make_shared<const SourceFile>(SourceFile{std::string(file_name), std::move(text)});
 }
 
 bool read_whole_file(const std::string& path, std::string& text, Diagnostics& diagnostics) {
@@ -23,22 +23,30 @@ bool read_whole_file(const std::string& path, std::string& text, Diagnostics& di
                       "cannot open the file for reading");
     return false;
   }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
+  // A regular file is read in one piece into a string of its size; a pipe or device through a stream buffer.
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  if (size >= 0) {
+    in.seekg(0, std::ios::beg);
+    text.resize(static_cast<std::size_t>(size));
+    in.read(text.data(), size);
+    text.resize(static_cast<std::size_t>(in.gcount()));
+  } else {
+    in.clear();
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    text = std::move(buffer).str();
+  }
   if (in.bad()) {
     diagnostics.error(Location{std::make_shared<const SourceFile>(SourceFile{path, {}}), 0, 0},
                       "error while reading the file");
     return false;
   }
-  text = std::move(buffer).str();
   return true;
 }
 
-}  // namespace
-
-std::optional<Domain> parse_domain(std::string_view text, std::string_view file_name, Diagnostics& diagnostics) {
+std::optional<Domain> parse_domain_source(const std::shared_ptr<const SourceFile>& source, Diagnostics& diagnostics) {
   const std::size_t errors_before = diagnostics.error_count();
-  const std::shared_ptr<const SourceFile> source = make_source(text, file_name);
   const detail::LexedText lexed = detail::lex(source, diagnostics);
   detail::SyntaxParser parser(source, lexed, diagnostics);
   std::optional<Domain> domain = parser.domain();
@@ -48,10 +56,9 @@ std::optional<Domain> parse_domain(std::string_view text, std::string_view file_
   return domain;
 }
 
-std::optional<Problem> parse_problem(std::string_view text, std::string_view file_name, const Domain& domain,
-                                     Diagnostics& diagnostics) {
+std::optional<Problem> parse_problem_source(const std::shared_ptr<const SourceFile>& source, const Domain& domain,
+                                            Diagnostics& diagnostics) {
   const std::size_t errors_before = diagnostics.error_count();
-  const std::shared_ptr<const SourceFile> source = make_source(text, file_name);
   const detail::LexedText lexed = detail::lex(source, diagnostics);
   detail::SyntaxParser parser(source, lexed, diagnostics);
   std::optional<Problem> problem = parser.problem();
@@ -61,16 +68,27 @@ std::optional<Problem> parse_problem(std::string_view text, std::string_view fil
   return problem;
 }
 
+}  // namespace
+
+std::optional<Domain> parse_domain(std::string_view text, std::string_view file_name, Diagnostics& diagnostics) {
+  return parse_domain_source(make_source(std::string(text), file_name), diagnostics);
+}
+
+std::optional<Problem> parse_problem(std::string_view text, std::string_view file_name, const Domain& domain,
+                                     Diagnostics& diagnostics) {
+  return parse_problem_source(make_source(std::string(text), file_name), domain, diagnostics);
+}
+
 std::optional<Domain> parse_domain_file(const std::string& path, Diagnostics& diagnostics) {
   std::string text;
   if (!read_whole_file(path, text, diagnostics)) return std::nullopt;
-  return parse_domain(text, path, diagnostics);
+  return parse_domain_source(make_source(std::move(text), path), diagnostics);
 }
 
 std::optional<Problem> parse_problem_file(const std::string& path, const Domain& domain, Diagnostics& diagnostics) {
   std::string text;
   if (!read_whole_file(path, text, diagnostics)) return std::nullopt;
-  return parse_problem(text, path, domain, diagnostics);
+  return parse_problem_source(make_source(std::move(text), path), domain, diagnostics);
 }
 
 Domain load_domain(const std::string& path) {
