@@ -8,7 +8,9 @@ BestFirstSearch::BestFirstSearch(const CompiledTask& task, const SuccessorGenera
     : SearchBase(task, generator, options, guard),
       evaluator_(evaluator),
       config_(std::move(config)),
-      preferred_mask_(task.operators.size(), false) {}
+      preferred_mask_(task.operators.size(), false) {
+  use_symmetry(config_.symmetry);
+}
 
 std::size_t BestFirstSearch::memory_bytes() const {
   return base_memory_bytes() + (open_.size() + preferred_open_.size()) * sizeof(Entry) * 2 + closed_.capacity() +
@@ -132,7 +134,8 @@ Outcome BestFirstSearch::run_eager() {
       set_node(next, state, op, g);
       if (config_.goal_test_at_generation && task_.is_goal(registry_.get(next))) return solved(next);
       ++stats_.evaluated;
-      const bool alive = evaluator_.evaluate(registry_.get(next), registry_.get(state), g, key);
+      const Word* evaluated = symmetry_ != nullptr ? raw_successor_.data() : registry_.get(next);
+      const bool alive = evaluator_.evaluate(evaluated, registry_.get(state), g, key);
       if (guard_.expired()) return time_limit();
       if (!alive) continue;
       if (config_.reopen) key[2] = g;  // A* keys end in g, which also marks stale entries

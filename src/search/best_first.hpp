@@ -27,11 +27,12 @@ class NodeEvaluator {
 };
 
 struct BestFirstConfig {
-  bool lazy = false;                  ///< evaluate a state when it is expanded, with its parent's key until then
-  bool preferred_operators = false;   ///< a second open list for successors by preferred operators
-  bool reopen = false;                ///< reopen states reached again more cheaply (A*)
+  bool lazy = false;                     ///< evaluate a state when it is expanded, with its parent's key until then
+  bool preferred_operators = false;      ///< a second open list for successors by preferred operators
+  bool reopen = false;                   ///< reopen states reached again more cheaply (A*)
   bool goal_test_at_generation = false;  ///< satisficing search: stop at the first goal generated
   std::int64_t cost_bound = std::numeric_limits<std::int64_t>::max();  ///< prune states with g >= bound
+  const ObjectSymmetry* symmetry = nullptr;  ///< store states in canonical form under these object swaps
 };
 
 class BestFirstSearch : public SearchBase {
@@ -46,9 +47,7 @@ class BestFirstSearch : public SearchBase {
     std::uint64_t sequence;  // FIFO among equal keys: deterministic, and breadth-first on plateaus
     StateId state;           // eager: the state; lazy: the parent
     std::uint32_t op;        // lazy: the operator to apply (unused in eager search)
-    bool operator>(const Entry& other) const {
-      return key != other.key ? key > other.key : sequence > other.sequence;
-    }
+    bool operator>(const Entry& other) const { return key != other.key ? key > other.key : sequence > other.sequence; }
   };
   using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<>>;
   Outcome run_eager();

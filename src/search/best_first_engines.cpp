@@ -40,6 +40,7 @@ Outcome run_gbfs(const EngineInput& in, bool lazy) {
   config.lazy = lazy;
   config.preferred_operators = in.settings.flag("preferred-operators");
   config.goal_test_at_generation = !lazy;
+  if (in.settings.flag_or("symmetry", false)) config.symmetry = &in.context.object_symmetry();
   BestFirstSearch search(in.task, in.generator, in.options, in.guard, evaluator, config);
   return search.run();
 }
@@ -60,6 +61,7 @@ Outcome run_bfws(const EngineInput& in) {
   WidthEvaluator evaluator(in.task, 2, initial_relaxed_plan_atoms(in.task, ff.get()));
   BestFirstConfig config;
   config.goal_test_at_generation = true;
+  if (in.settings.flag("symmetry")) config.symmetry = &in.context.object_symmetry();
   BestFirstSearch search(in.task, in.generator, in.options, in.guard, evaluator, config);
   return search.run();
 }

@@ -133,6 +133,10 @@ StateId SearchBase::add_root(const Word* state) {
 
 StateId SearchBase::generate(StateId parent, std::uint32_t op, bool& is_new) {
   transition_.apply(registry_.get(parent), op, scratch_.data());
+  if (symmetry_ != nullptr) {
+    raw_successor_.assign(scratch_.begin(), scratch_.end());
+    symmetry_->canonicalise(scratch_.data(), symmetry_workspace_);
+  }
   ++stats_.generated;
   const StateId known = registry_.find(scratch_.data());
   if (known != no_state) {
@@ -161,9 +165,15 @@ void SearchBase::set_node(StateId state, StateId parent, std::uint32_t op, std::
 
 std::vector<std::uint32_t> SearchBase::extract_plan(StateId goal) const {
   std::vector<std::uint32_t> plan;
-  for (StateId s = goal; parent_[s] != no_state; s = parent_[s]) plan.push_back(parent_op_[s]);
+  std::vector<const Word*> states{registry_.get(goal)};
+  for (StateId s = goal; parent_[s] != no_state; s = parent_[s]) {
+    plan.push_back(parent_op_[s]);
+    states.push_back(registry_.get(parent_[s]));
+  }
   std::reverse(plan.begin(), plan.end());
-  return plan;
+  if (symmetry_ == nullptr || symmetry_->empty()) return plan;
+  std::reverse(states.begin(), states.end());
+  return symmetry_->original_plan(states, plan);
 }
 
 std::int64_t plan_cost(const CompiledTask& task, const std::vector<std::uint32_t>& plan) {

@@ -11,6 +11,7 @@
 
 #include "artiplan/search/search.hpp"
 #include "search/compiled_task.hpp"
+#include "search/object_symmetry.hpp"
 #include "search/state_registry.hpp"
 #include "search/successor_generator.hpp"
 #include "search/transition.hpp"
@@ -125,6 +126,9 @@ class SearchBase {
   ~SearchBase();
   SearchBase(const SearchBase&) = delete;
   SearchBase& operator=(const SearchBase&) = delete;
+  /// Stores every generated state as its canonical form under `symmetry` (null: as it is); plans are mapped
+  /// back to the original objects.
+  void use_symmetry(const ObjectSymmetry* symmetry) { symmetry_ = symmetry; }
 
  protected:
   /// Interns `state` as a root (no parent); no_state when the pruner rejects it.
@@ -157,6 +161,11 @@ class SearchBase {
   std::vector<task::FactId> true_facts_;
   PackedStateView view_;
   bool unit_cost_;
+  const ObjectSymmetry* symmetry_ = nullptr;
+  ObjectSymmetry::Workspace symmetry_workspace_;
+  /// Under symmetry: the last successor generate() computed, before canonicalisation. It differs from its
+  /// parent only by the operator's effects, which is what novelty should see (and cheap for it).
+  std::vector<Word> raw_successor_;
 
  private:
   void grow_nodes();

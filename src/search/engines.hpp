@@ -53,6 +53,8 @@ EngineSettings settings_for(const EngineInfo& info, const EngineOptions& given);
 /// Runs the registered engine `name` with its default options on `in`'s task, limits and context (the stages of
 /// a portfolio).
 Outcome run_with_defaults(std::string_view name, const EngineInput& in);
+/// The same with some options given (names and values the engine declares).
+Outcome run_with_options(std::string_view name, const EngineInput& in, const EngineOptions& given);
 
 /// What the task uses that `info` does not support, naming the engines that do; empty if nothing.
 std::string missing_support(const EngineInfo& info, const task::Task& task);

@@ -57,7 +57,17 @@ Outcome run_auto(const EngineInput& in) {
     if (decided || !(in.guard.remaining() > 0)) return first;
     stages.push_back(registered_stage("agenda", 2.0));
   }
-  for (const char* engine : {"lama", "bfws", "lazy-gbfs"}) stages.push_back(registered_stage(engine, 0.5));
+  stages.push_back(registered_stage("lama", 0.5));
+  // BFWS stores states up to swaps of interchangeable objects when the task has any: where a resource is
+  // spread over many identical objects (cave diving's air tanks), the orderings of which object plays which
+  // role are what exhausts plain search.
+  stages.push_back({"bfws",
+                    [](const EngineInput& s) {
+                      if (s.context.object_symmetry().empty()) return run_with_defaults("bfws", s);
+                      return run_with_options("bfws", s, {{"symmetry", true}});
+                    },
+                    0.5});
+  stages.push_back(registered_stage("lazy-gbfs", 0.5));
   // Eager greedy search picks the best successor where the lazy searches commit to the first improving one;
   // that matters where such a commitment leads into dead ends the heuristic does not see (pathways, citycar).
   stages.push_back(registered_stage("gbfs", 0.5));

@@ -39,6 +39,17 @@ OptionInfo preferred_operators_option() {
           {}};
 }
 
+OptionInfo symmetry_option() {
+  return {"symmetry",
+          OptionType::boolean,
+          false,
+          "store states up to swaps of interchangeable objects (objects whose renaming maps the goal and every "
+          "operator that can still apply onto themselves)",
+          -INFINITY,
+          INFINITY,
+          {}};
+}
+
 // Support flags in the order of EngineInfo: conditional effects, axioms, action costs, optimal, complete.
 EngineInfo info(std::string name, std::string description, bool action_costs, bool optimal, bool complete,
                 std::vector<OptionInfo> options = {}) {
@@ -64,20 +75,21 @@ std::vector<EngineSpec> make_table() {
             "operators and boosting; with anytime, restarts weighted A* (5, 3, 2, 1) as LAMA does",
             true, false, true, {preferred_operators_option()}),
        [](const EngineInput& in) { return run_lama(in); }},
-      {info("bfs", "breadth-first search: optimal in plan length (ignores action costs)", false, true, true),
+      {info("bfs", "breadth-first search: optimal in plan length (ignores action costs)", false, true, true,
+            {symmetry_option()}),
        [](const EngineInput& in) { return run_bfs(in); }},
       {info("iw", "iterated width IW(1)..IW(k); incomplete", false, false, false, {width_option()}),
        [](const EngineInput& in) { return run_iw(in, static_cast<int>(in.settings.integer("width"))); }},
       {info("siw", "serialised IW: IW(1)..IW(k) from goal to goal; incomplete", false, false, false, {width_option()}),
        [](const EngineInput& in) { return run_siw(in, static_cast<int>(in.settings.integer("width"))); }},
       {info("bfws", "best-first width search BFWS(f5): novelty over goal count and relaxed-plan facts", false, false,
-            true),
+            true, {symmetry_option()}),
        [](const EngineInput& in) { return run_bfws(in); }},
       {info("agenda", "best-first search along a goal agenda (reasonable goal orderings), novelty within stages", false,
             false, true),
        [](const EngineInput& in) { return run_agenda(in); }},
       {info("gbfs", "eager greedy best-first search", true, false, true,
-            {heuristic_option("ff"), preferred_operators_option()}),
+            {heuristic_option("ff"), preferred_operators_option(), symmetry_option()}),
        [](const EngineInput& in) { return run_gbfs(in, false); }},
       {info("lazy-gbfs", "lazy greedy best-first search", true, false, true,
             {heuristic_option("ff"), preferred_operators_option()}),
@@ -124,9 +136,13 @@ EngineSettings settings_for(const EngineInfo& info, const EngineOptions& given) 
 }
 
 Outcome run_with_defaults(std::string_view name, const EngineInput& in) {
+  return run_with_options(name, in, {});
+}
+
+Outcome run_with_options(std::string_view name, const EngineInput& in, const EngineOptions& given) {
   const EngineSpec* spec = find_spec(name);
   if (spec == nullptr) throw std::logic_error("no engine '" + std::string(name) + "' in the registry");
-  const EngineSettings settings = settings_for(spec->info, {});
+  const EngineSettings settings = settings_for(spec->info, given);
   const EngineInput input{in.task, in.generator, in.options, in.guard, in.context, settings};
   return spec->run(input);
 }

@@ -19,6 +19,11 @@ const landmarks::LandmarkGraph& SearchContext::landmark_graph(const std::functio
   return *graph_;
 }
 
+const ObjectSymmetry& SearchContext::object_symmetry() {
+  if (!symmetry_) symmetry_ = std::make_unique<ObjectSymmetry>(task);
+  return *symmetry_;
+}
+
 std::unique_ptr<Heuristic> SearchContext::ff(bool unit_costs) {
   std::shared_ptr<const heuristics::RelaxedTask>& relaxed = relaxed_[unit_costs ? 1 : 0];
   if (!relaxed)

@@ -12,6 +12,7 @@
 #include "search/compiled_task.hpp"
 #include "search/heuristics/relaxed_task.hpp"
 #include "search/landmarks/landmark_graph.hpp"
+#include "search/object_symmetry.hpp"
 #include "search/successor_generator.hpp"
 
 namespace artiplan::search::detail {
@@ -31,11 +32,14 @@ class SearchContext {
   /// A new hFF over the relaxed task (effects shared, see relaxed_task.hpp) that every hFF of this solve() call
   /// reads; one per cost model, built on first use. Each caller gets its own heuristic object (its scratch).
   std::unique_ptr<Heuristic> ff(bool unit_costs);
+  /// The interchangeable objects of the task (object_symmetry.hpp), found on the first call.
+  const ObjectSymmetry& object_symmetry();
   [[nodiscard]] std::size_t memory_bytes() const { return graph_ ? graph_->memory_bytes() : 0; }
 
  private:
   std::optional<std::vector<std::vector<Condition>>> agenda_;
   std::unique_ptr<landmarks::LandmarkGraph> graph_;
+  std::unique_ptr<ObjectSymmetry> symmetry_;
   std::shared_ptr<const heuristics::RelaxedTask> relaxed_[2];  // by unit_costs
 };
 

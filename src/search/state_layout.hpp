@@ -18,6 +18,8 @@ class StateLayout {
   [[nodiscard]] std::uint32_t words() const { return words_; }
   [[nodiscard]] std::size_t num_variables() const { return slots_.size(); }
 
+  /// The word holding a variable.
+  [[nodiscard]] std::uint32_t word_of(std::uint32_t var) const { return slots_[var].word; }
   [[nodiscard]] std::uint32_t get(const Word* state, std::uint32_t var) const {
     const Slot& s = slots_[var];
     return static_cast<std::uint32_t>((state[s.word] >> s.shift) & s.mask);

@@ -60,8 +60,8 @@ TEST(Registry, OptionsAreCheckedWithMessagesNamingEngineAndOption) {
   EXPECT_EQ(check_engine_options("astar", {{"weight", 2}}), "") << "an integer is a real number";
   EXPECT_EQ(check_engine_options("astar", {{"weight", 2.5}, {"heuristic", "max"}}), "");
 
-  const std::string foreign = check_engine_options("bfs", {{"width", 2}});
-  EXPECT_NE(foreign.find("engine 'bfs' has no option 'width' (it takes none)"), std::string::npos) << foreign;
+  const std::string foreign = check_engine_options("agenda", {{"width", 2}});
+  EXPECT_NE(foreign.find("engine 'agenda' has no option 'width' (it takes none)"), std::string::npos) << foreign;
   EXPECT_NE(foreign.find("engines that take it: iw, siw"), std::string::npos) << foreign;
   const std::string unknown = check_engine_options("astar", {{"depth", 3}});
   EXPECT_NE(unknown.find("its options: heuristic, weight"), std::string::npos) << unknown;

@@ -1,0 +1,415 @@
+#include "search/object_symmetry.hpp"
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+namespace artiplan::search::detail {
+
+namespace {
+
+constexpr std::uint32_t missing = 0xFFFFFFFFU;
+// Above these sizes the analysis is skipped: it grows with pairs x operators touching them.
+constexpr std::size_t max_operators = 200000;
+constexpr std::size_t max_effects = 200000;
+constexpr std::size_t max_pairs = 4000;
+constexpr std::size_t max_work = 40000000;
+
+}  // namespace
+
+std::uint32_t ObjectSymmetry::object_id(const std::string& name) const {
+  const auto it = object_ids_.find(name);
+  return it == object_ids_.end() ? missing : it->second;
+}
+
+std::string ObjectSymmetry::operator_key(std::uint32_t op, const std::vector<std::uint32_t>& renaming) const {
+  const task::OperatorView view = task_.task.op(op);
+  std::string key(view.name);
+  for (const std::string& argument : view.arguments) {
+    key += ' ';
+    key += objects_[renaming[object_id(argument)]];
+  }
+  return key;
+}
+
+ObjectSymmetry::ObjectSymmetry(const CompiledTask& task) : task_(task) {
+  const task::Task& t = task.task;
+  if (t.has_axioms() || t.num_operators() > max_operators || t.num_conditional_effects() > max_effects) return;
+
+  // Objects, facts and operators by name.
+  auto intern = [&](const std::string& name) {
+    const auto [it, added] = object_ids_.emplace(name, static_cast<std::uint32_t>(objects_.size()));
+    if (added) objects_.push_back(name);
+    return it->second;
+  };
+  std::vector<std::vector<std::uint32_t>> fact_objects(t.num_facts());
+  std::unordered_map<std::string, task::FactId> fact_index;
+  for (task::FactId f = 0; f < t.num_facts(); ++f) {
+    const task::AtomView atom = t.atom(f);
+    if (atom.predicate.empty()) return;  // a fact made in code: no objects to rename
+    std::string key(atom.predicate);
+    for (const std::string& argument : atom.arguments) {
+      fact_objects[f].push_back(intern(argument));
+      key += ' ' + argument;
+    }
+    fact_index.emplace(std::move(key), f);
+  }
+  const auto num_ops = static_cast<std::uint32_t>(t.num_operators());
+  for (std::uint32_t op = 0; op < num_ops; ++op)
+    for (const std::string& argument : t.op(op).arguments) intern(argument);
+  const auto num_objects = static_cast<std::uint32_t>(objects_.size());
+  std::vector<std::uint32_t> identity(num_objects);
+  for (std::uint32_t i = 0; i < num_objects; ++i) identity[i] = i;
+  for (std::uint32_t op = 0; op < num_ops; ++op)
+    if (!operator_index_.emplace(operator_key(op, identity), op).second) return;  // ambiguous names
+
+  // The facts of an operator, every list; the operators and the signature of every object.
+  auto for_each_fact = [&](std::uint32_t op, auto&& visit) {
+    const task::OperatorView view = t.op(op);
+    for (const task::Literal& l : view.precondition) visit(l.fact);
+    for (task::FactId f : view.add) visit(f);
+    for (task::FactId f : view.del) visit(f);
+    for (std::uint32_t e = 0; e < view.num_effects; ++e) {
+      const task::ConditionalEffectView effect = t.effect(view.first_effect + e);
+      for (const task::Literal& l : effect.condition) visit(l.fact);
+      for (task::FactId f : effect.add) visit(f);
+      for (task::FactId f : effect.del) visit(f);
+    }
+  };
+  std::vector<std::vector<std::uint32_t>> touched(num_objects);
+  // An object's roles: the predicates and argument positions it has facts in (operators are compared later:
+  // counting them would separate the first and last objects of a static chain).
+  std::vector<std::set<std::string>> roles(num_objects);
+  for (task::FactId f = 0; f < t.num_facts(); ++f)
+    for (std::size_t i = 0; i < fact_objects[f].size(); ++i)
+      roles[fact_objects[f][i]].insert(std::string(t.atom(f).predicate) + '#' + std::to_string(i));
+  std::vector<std::vector<std::uint32_t>> object_vars(num_objects);
+  for (std::uint32_t v = 0; v < t.num_variables(); ++v)
+    for (task::FactId f : t.variable(v).facts)
+      for (std::uint32_t object : fact_objects[f])
+        if (object_vars[object].empty() || object_vars[object].back() != v) object_vars[object].push_back(v);
+  std::vector<std::uint32_t> stamp(num_objects, missing);
+  for (std::uint32_t op = 0; op < num_ops; ++op) {
+    const task::OperatorView view = t.op(op);
+    auto touch = [&](std::uint32_t object) {
+      if (stamp[object] == op) return;
+      stamp[object] = op;
+      touched[object].push_back(op);
+    };
+    for (const std::string& argument : view.arguments) touch(object_id(argument));
+    for_each_fact(op, [&](task::FactId f) {
+      for (std::uint32_t object : fact_objects[f]) touch(object);
+    });
+  }
+
+  // Reachability in each variable's domain transition graph: an added fact is reached from the variable's
+  // value in the operator's precondition, or from any value; a deleted one leaves for the none value.
+  const auto num_vars = static_cast<std::uint32_t>(task.domain_size.size());
+  reachable_.resize(num_vars);
+  for (std::uint32_t v = 0; v < num_vars; ++v)
+    if (task.domain_size[v] <= 64) reachable_[v].assign(task.domain_size[v], 0);
+  for (std::uint32_t op = 0; op < num_ops; ++op) {
+    const task::OperatorView view = t.op(op);
+    auto arc = [&](std::uint32_t v, std::uint32_t from, std::uint32_t to) {
+      if (reachable_[v].empty()) return;
+      for (std::uint32_t x = 0; x < reachable_[v].size(); ++x)
+        if (from == missing || from == x) reachable_[v][x] |= std::uint64_t{1} << to;
+    };
+    auto source = [&](std::uint32_t v) {
+      for (const task::Literal& l : view.precondition)
+        if (l.positive && t.fact(l.fact).variable == v) return t.fact(l.fact).value;
+      return missing;
+    };
+    auto add = [&](task::FactId f, bool conditional) {
+      const task::FactInfo& info = t.fact(f);
+      arc(info.variable, conditional ? missing : source(info.variable), info.value);
+    };
+    auto del = [&](task::FactId f) {
+      const task::FactInfo& info = t.fact(f);
+      const task::Variable& var = t.variable(info.variable);
+      if (var.has_none_value) arc(info.variable, info.value, var.none_value());
+    };
+    for (task::FactId f : view.add) add(f, false);
+    for (task::FactId f : view.del) del(f);
+    for (std::uint32_t e = 0; e < view.num_effects; ++e) {
+      const task::ConditionalEffectView effect = t.effect(view.first_effect + e);
+      for (task::FactId f : effect.add) add(f, true);
+      for (task::FactId f : effect.del) del(f);
+    }
+  }
+  for (std::vector<std::uint64_t>& reach : reachable_) {
+    for (std::uint32_t x = 0; x < reach.size(); ++x) reach[x] |= std::uint64_t{1} << x;
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (std::uint64_t& r : reach) {
+        std::uint64_t closure = r;
+        for (std::uint32_t y = 0; y < reach.size(); ++y)
+          if ((r >> y) & 1U) closure |= reach[y];
+        if (closure != r) changed = true;
+        r = closure;
+      }
+    }
+  }
+
+  // Candidate pairs: objects with the same roles (same predicates and argument positions, same counts).
+  std::map<std::set<std::string>, std::vector<std::uint32_t>> groups;
+  for (std::uint32_t o = 0; o < num_objects; ++o) groups[roles[o]].push_back(o);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> candidates;
+  for (const auto& [signature, members] : groups)
+    for (std::size_t i = 0; i < members.size(); ++i)
+      for (std::size_t j = i + 1; j < members.size() && candidates.size() < max_pairs; ++j)
+        candidates.emplace_back(members[i], members[j]);
+
+  std::vector<task::Literal> goal(t.goal().begin(), t.goal().end());
+  auto literal_less = [](const task::Literal& x, const task::Literal& y) {
+    return x.fact != y.fact ? x.fact < y.fact : x.positive < y.positive;
+  };
+  std::sort(goal.begin(), goal.end(), literal_less);
+  std::size_t work = 0;
+  std::vector<std::uint32_t> renaming(num_objects);
+  for (const auto& [a, b] : candidates) {
+    if (work > max_work) break;
+    for (std::uint32_t i = 0; i < num_objects; ++i) renaming[i] = i;
+    std::swap(renaming[a], renaming[b]);
+    auto image = [&](task::FactId f) -> std::uint32_t {
+      const std::vector<std::uint32_t>& objects = fact_objects[f];
+      if (std::find(objects.begin(), objects.end(), a) == objects.end() &&
+          std::find(objects.begin(), objects.end(), b) == objects.end())
+        return f;
+      std::string key(t.atom(f).predicate);
+      for (std::uint32_t o : objects) key += ' ' + objects_[renaming[o]];
+      const auto it = fact_index.find(key);
+      return it == fact_index.end() ? missing : it->second;
+    };
+    Pair pair;
+    pair.a = a;
+    pair.b = b;
+    // The goal onto itself (first: it rules out most pairs of tasks whose goal names its objects).
+    bool ok = true;
+    for (const task::Literal& l : goal) {
+      const std::uint32_t f = image(l.fact);
+      if (f == missing || !std::binary_search(goal.begin(), goal.end(), task::Literal{f, l.positive}, literal_less))
+        ok = false;
+    }
+    if (!ok) continue;
+    // Variables onto variables, values onto values.
+    std::vector<std::uint32_t> vars = object_vars[a];
+    vars.insert(vars.end(), object_vars[b].begin(), object_vars[b].end());
+    std::sort(vars.begin(), vars.end());
+    vars.erase(std::unique(vars.begin(), vars.end()), vars.end());
+    for (std::uint32_t v : vars) {
+      if (!ok) break;
+      const task::Variable& var = t.variable(v);
+      std::vector<std::uint32_t> table(task.domain_size[v]);
+      std::uint32_t to = missing;
+      bool identity = true;
+      for (std::uint32_t value = 0; value < var.facts.size() && ok; ++value) {
+        const std::uint32_t f = image(var.facts[value]);
+        if (f == missing) {
+          ok = false;
+          break;
+        }
+        const task::FactInfo& info = t.fact(f);
+        if (to == missing) to = info.variable;
+        if (info.variable != to) ok = false;
+        table[value] = info.value;
+        identity = identity && to == v && info.value == value;
+      }
+      if (!ok) break;
+      if (to == missing) continue;
+      const task::Variable& target = t.variable(to);
+      if (target.facts.size() != var.facts.size() || target.has_none_value != var.has_none_value) {
+        ok = false;
+        break;
+      }
+      if (var.has_none_value) table[var.none_value()] = target.none_value();
+      if (identity) continue;
+      pair.moves.push_back({v, to, static_cast<std::uint32_t>(value_tables_.size())});
+      value_tables_.insert(value_tables_.end(), table.begin(), table.end());
+    }
+    if (!ok || pair.moves.empty()) continue;
+    for (const Move& m : pair.moves) pair.words.push_back(task.layout.word_of(m.to_var));
+    std::sort(pair.words.begin(), pair.words.end());
+    pair.words.erase(std::unique(pair.words.begin(), pair.words.end()), pair.words.end());
+    // Every operator touching a or b onto one with the renamed precondition, effects and cost.
+    // An operator's precondition, effects and cost as one sequence (facts renamed when `rename`); false when
+    // a renamed fact does not exist.
+    auto shape = [&](std::uint32_t op, bool rename, std::vector<std::int64_t>& out) {
+      out.clear();
+      bool complete = true;
+      const task::OperatorView view = t.op(op);
+      auto fact = [&](task::FactId f) -> std::int64_t {
+        if (!rename) return f;
+        const std::uint32_t g = image(f);
+        complete = complete && g != missing;
+        return g;
+      };
+      auto sorted_literals = [&](std::span<const task::Literal> literals) {
+        std::vector<std::int64_t> v;
+        for (const task::Literal& l : literals) v.push_back(fact(l.fact) * 2 + (l.positive ? 1 : 0));
+        std::sort(v.begin(), v.end());
+        return v;
+      };
+      auto sorted_facts = [&](std::span<const task::FactId> facts) {
+        std::vector<std::int64_t> v;
+        for (task::FactId f : facts) v.push_back(fact(f));
+        std::sort(v.begin(), v.end());
+        return v;
+      };
+      auto append = [&](std::vector<std::int64_t> part) {
+        out.push_back(-2 - static_cast<std::int64_t>(part.size()));
+        out.insert(out.end(), part.begin(), part.end());
+      };
+      out.push_back(view.cost);
+      append(sorted_literals(view.precondition));
+      append(sorted_facts(view.add));
+      append(sorted_facts(view.del));
+      std::vector<std::vector<std::int64_t>> effects;
+      for (std::uint32_t e = 0; e < view.num_effects; ++e) {
+        const task::ConditionalEffectView effect = t.effect(view.first_effect + e);
+        std::vector<std::int64_t> one = sorted_literals(effect.condition);
+        one.push_back(-1);
+        for (std::int64_t f : sorted_facts(effect.add)) one.push_back(f);
+        one.push_back(-1);
+        for (std::int64_t f : sorted_facts(effect.del)) one.push_back(f);
+        effects.push_back(std::move(one));
+      }
+      std::sort(effects.begin(), effects.end());
+      for (std::vector<std::int64_t>& effect : effects) append(std::move(effect));
+      work += out.size();
+      return complete;
+    };
+    std::vector<std::uint32_t> ops = touched[a];
+    ops.insert(ops.end(), touched[b].begin(), touched[b].end());
+    std::sort(ops.begin(), ops.end());
+    ops.erase(std::unique(ops.begin(), ops.end()), ops.end());
+    std::vector<std::int64_t> mine, theirs;
+    for (std::uint32_t op : ops) {
+      if (!task.operators[op].satisfiable) continue;
+      const auto it = operator_index_.find(operator_key(op, renaming));
+      bool matches = it != operator_index_.end();
+      if (matches) {
+        matches = shape(op, true, mine);
+        shape(it->second, false, theirs);
+        matches = matches && mine == theirs;
+      }
+      if (matches) continue;
+      // A breaker that can never be ruled out (no precondition on a variable whose reachability is known)
+      // makes the pair useless.
+      bool can_die = false;
+      for (const Condition& c : task.span(task.operators[op].precondition))
+        can_die = can_die || (c.equal && !reachable_[c.var].empty());
+      if (!can_die) {
+        ok = false;
+        break;
+      }
+      pair.breakers.push_back(op);
+    }
+    if (ok) pairs_.push_back(std::move(pair));
+  }
+  if (work > max_work) pairs_.clear();  // an incomplete analysis is not used
+}
+
+bool ObjectSymmetry::dead(const Word* state, std::uint32_t op) const {
+  const CompiledOperator& o = task_.operators[op];
+  if (!o.satisfiable) return true;
+  for (const Condition& c : task_.span(o.precondition)) {
+    if (!c.equal || reachable_[c.var].empty()) continue;
+    if (((reachable_[c.var][task_.layout.get(state, c.var)] >> c.value) & 1U) == 0) return true;
+  }
+  return false;
+}
+
+bool ObjectSymmetry::breakers_dead(const Word* state, const Pair& pair) const {
+  return std::all_of(pair.breakers.begin(), pair.breakers.end(), [&](std::uint32_t op) { return dead(state, op); });
+}
+
+void ObjectSymmetry::canonicalise(Word* state, Workspace& workspace, std::vector<std::uint32_t>* swaps) const {
+  if (pairs_.empty()) return;
+  const std::uint32_t words = task_.layout.words();
+  std::vector<Word>& image = workspace.image;
+  image.resize(words);
+  workspace.stamp.resize(task_.operators.size(), 0);
+  workspace.dead.resize(task_.operators.size(), 0);
+  // Whether an operator is dead in `state`, computed once per state (a new call number after every swap).
+  if (++workspace.call == 0) {
+    std::fill(workspace.stamp.begin(), workspace.stamp.end(), 0);
+    workspace.call = 1;
+  }
+  auto dead_here = [&](std::uint32_t op) {
+    if (workspace.stamp[op] != workspace.call) {
+      workspace.stamp[op] = workspace.call;
+      workspace.dead[op] = dead(state, op) ? 1 : 0;
+    }
+    return workspace.dead[op] != 0;
+  };
+  // Each accepted swap makes the state lexicographically smaller, so this ends; the cap bounds the cost.
+  for (int round = 0; round < 64; ++round) {
+    bool changed = false;
+    for (std::uint32_t p = 0; p < pairs_.size(); ++p) {
+      const Pair& pair = pairs_[p];
+      // The image differs from the state only in the pair's words: build and compare just those.
+      for (std::uint32_t w : pair.words) image[w] = state[w];
+      for (const Move& m : pair.moves)
+        task_.layout.set(image.data(), m.to_var, value_tables_[m.table + task_.layout.get(state, m.from_var)]);
+      bool smaller = false;
+      for (std::uint32_t w : pair.words)
+        if (image[w] != state[w]) {
+          smaller = image[w] < state[w];
+          break;
+        }
+      if (!smaller) continue;
+      if (!std::all_of(pair.breakers.begin(), pair.breakers.end(), dead_here)) continue;
+      std::copy(state, state + words, image.begin());
+      for (const Move& m : pair.moves)
+        task_.layout.set(image.data(), m.to_var, value_tables_[m.table + task_.layout.get(state, m.from_var)]);
+      if (!breakers_dead(image.data(), pair)) continue;
+      std::copy(image.begin(), image.end(), state);
+      if (swaps != nullptr) swaps->push_back(p);
+      if (++workspace.call == 0) {
+        std::fill(workspace.stamp.begin(), workspace.stamp.end(), 0);
+        workspace.call = 1;
+      }
+      changed = true;
+    }
+    if (!changed) break;
+  }
+}
+
+std::vector<std::uint32_t> ObjectSymmetry::original_plan(const std::vector<const Word*>& states,
+                                                         const std::vector<std::uint32_t>& ops) const {
+  const auto num_objects = static_cast<std::uint32_t>(objects_.size());
+  // The original object playing each canonical object's role.
+  std::vector<std::uint32_t> from_canonical(num_objects);
+  for (std::uint32_t i = 0; i < num_objects; ++i) from_canonical[i] = i;
+  Transition transition(task_);
+  const std::uint32_t words = task_.layout.words();
+  std::vector<Word> next(words);
+  Workspace workspace;
+  std::vector<std::uint32_t> plan, swaps;
+  for (std::size_t k = 0; k < ops.size(); ++k) {
+    const auto it = operator_index_.find(operator_key(ops[k], from_canonical));
+    if (it == operator_index_.end()) throw std::logic_error("object symmetry: an operator has no original");
+    plan.push_back(it->second);
+    transition.apply(states[k], ops[k], next.data());
+    swaps.clear();
+    canonicalise(next.data(), workspace, &swaps);
+    if (k + 1 < states.size() && !std::equal(next.begin(), next.end(), states[k + 1]))
+      throw std::logic_error("object symmetry: a stored state is not the canonical successor");
+    for (std::uint32_t p : swaps) std::swap(from_canonical[pairs_[p].a], from_canonical[pairs_[p].b]);
+  }
+  // Replay in the original space: the mapped plan must reach the goal.
+  std::vector<Word> state(words), successor(words);
+  transition.initial_state(state.data());
+  for (std::uint32_t op : plan) {
+    for (const Condition& c : task_.span(task_.operators[op].precondition))
+      if (!task_.satisfied(state.data(), c)) throw std::logic_error("object symmetry: a mapped step is not applicable");
+    transition.apply(state.data(), op, successor.data());
+    state.swap(successor);
+  }
+  if (!task_.is_goal(state.data())) throw std::logic_error("object symmetry: the mapped plan misses the goal");
+  return plan;
+}
+
+}  // namespace artiplan::search::detail

@@ -1,0 +1,104 @@
+// Interchangeable objects (object_symmetry.hpp): crates unpacked from a stock in a fixed order (a static chain
+// tells which comes next, so no two crates are symmetric in the task) become interchangeable once unpacked.
+// Searches that store states up to such swaps must find the same optimal lengths, valid plans, and the same
+// proofs of unsolvability, with fewer states.
+
+#include <gtest/gtest.h>
+
+#include "search_test_support.hpp"
+
+namespace artiplan::search {
+namespace {
+
+const char* const domain = R"(
+(define (domain crate-chain)
+  (:requirements :strips :typing)
+  (:types crate place)
+  (:predicates (in-stock ?c - crate) (next ?c1 ?c2 - crate) (at ?c - crate ?p - place)
+               (road ?p1 ?p2 - place) (home ?p - place) (stocked ?p - place))
+  (:action unpack
+    :parameters (?c1 ?c2 - crate ?p - place)
+    :precondition (and (in-stock ?c1) (next ?c1 ?c2) (home ?p))
+    :effect (and (not (in-stock ?c1)) (in-stock ?c2) (at ?c1 ?p)))
+  (:action carry
+    :parameters (?c - crate ?from ?to - place)
+    :precondition (and (at ?c ?from) (road ?from ?to))
+    :effect (and (not (at ?c ?from)) (at ?c ?to)))
+  (:action store
+    :parameters (?c - crate ?p - place)
+    :precondition (at ?c ?p)
+    :effect (and (not (at ?c ?p)) (stocked ?p))))
+)";
+
+// Crates c1..c<crates> then the sentinel `end`; places h (home) - a - b - c - d in a line.
+std::string problem(int crates, const std::string& goal) {
+  std::string objects, chain;
+  for (int i = 1; i <= crates; ++i) {
+    objects += " c" + std::to_string(i);
+    chain +=
+        " (next c" + std::to_string(i) + " " + (i == crates ? std::string("end") : "c" + std::to_string(i + 1)) + ")";
+  }
+  return "(define (problem p) (:domain crate-chain) (:objects" + objects +
+         " end - crate h a b c d - place) (:init (in-stock c1) (home h)" + chain +
+         " (road h a) (road a h) (road a b) (road b a) (road b c) (road c b) (road c d) (road d c)) (:goal (and " +
+         goal + ")))";
+}
+
+SearchResult run(const task::Task& task, const std::string& engine, bool symmetry) {
+  SearchOptions options;
+  options.engine = engine;
+  options.decompose = false;
+  options.engine_options = {{"symmetry", symmetry}};
+  return solve(task, options);
+}
+
+TEST(ObjectSymmetry, BreadthFirstKeepsOptimalLengthWithFewerStates) {
+  const testing::LoadedTask loaded =
+      testing::load_task_strings(domain, problem(4, "(stocked a) (stocked b) (stocked c)"));
+  const SearchResult plain = run(loaded.task, "bfs", false);
+  const SearchResult reduced = run(loaded.task, "bfs", true);
+  ASSERT_EQ(plain.status, Status::solved) << plain.message;
+  ASSERT_EQ(reduced.status, Status::solved) << reduced.message;
+  EXPECT_EQ(plain.plan.size(), 12U);  // 3 unpacks, 1 + 2 + 3 carries, 3 stores
+  EXPECT_EQ(reduced.plan.size(), plain.plan.size());
+  EXPECT_LT(reduced.statistics.states * 2, plain.statistics.states)
+      << reduced.statistics.states << " vs " << plain.statistics.states;
+  const plan::ValidationResult check = testing::validate_plan(loaded, reduced.plan);
+  EXPECT_TRUE(check.valid) << check.failed_condition;
+}
+
+TEST(ObjectSymmetry, GreedyEnginesFindValidPlans) {
+  const testing::LoadedTask loaded =
+      testing::load_task_strings(domain, problem(5, "(stocked a) (stocked b) (stocked c) (stocked d)"));
+  for (const char* engine : {"bfws", "gbfs"}) {
+    const SearchResult result = run(loaded.task, engine, true);
+    ASSERT_EQ(result.status, Status::solved) << engine << ": " << result.message;
+    const plan::ValidationResult check = testing::validate_plan(loaded, result.plan);
+    EXPECT_TRUE(check.valid) << engine << ": " << check.failed_condition;
+  }
+}
+
+TEST(ObjectSymmetry, ExhaustedReducedSpaceStillProvesUnsolvability) {
+  // Four places to stock, three crates: no plan.
+  const testing::LoadedTask loaded =
+      testing::load_task_strings(domain, problem(3, "(stocked a) (stocked b) (stocked c) (stocked d)"));
+  const SearchResult plain = run(loaded.task, "bfs", false);
+  const SearchResult reduced = run(loaded.task, "bfs", true);
+  EXPECT_EQ(plain.status, Status::unsolvable);
+  EXPECT_EQ(reduced.status, Status::unsolvable) << reduced.message;
+  EXPECT_LT(reduced.statistics.states, plain.statistics.states);
+}
+
+TEST(ObjectSymmetry, ObjectsNamedInTheGoalAreNotSwapped) {
+  // The goal names the crates: c1 must end at d and c2 at b, so swapping them is no symmetry.
+  const testing::LoadedTask loaded = testing::load_task_strings(domain, problem(3, "(at c1 d) (at c2 b)"));
+  const SearchResult plain = run(loaded.task, "bfs", false);
+  const SearchResult reduced = run(loaded.task, "bfs", true);
+  ASSERT_EQ(reduced.status, Status::solved) << reduced.message;
+  EXPECT_EQ(reduced.plan.size(), plain.plan.size());
+  const plan::ValidationResult check = testing::validate_plan(loaded, reduced.plan);
+  EXPECT_TRUE(check.valid) << check.failed_condition;
+}
+
+}  // namespace
+}  // namespace artiplan::search
