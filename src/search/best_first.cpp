@@ -134,8 +134,7 @@ Outcome BestFirstSearch::run_eager() {
       set_node(next, state, op, g);
       if (config_.goal_test_at_generation && task_.is_goal(registry_.get(next))) return solved(next);
       ++stats_.evaluated;
-      const Word* evaluated = symmetry_ != nullptr ? raw_successor_.data() : registry_.get(next);
-      const bool alive = evaluator_.evaluate(evaluated, registry_.get(state), g, key);
+      const bool alive = evaluator_.evaluate(registry_.get(next), registry_.get(state), g, key);
       if (guard_.expired()) return time_limit();
       if (!alive) continue;
       if (config_.reopen) key[2] = g;  // A* keys end in g, which also marks stale entries

@@ -133,10 +133,7 @@ StateId SearchBase::add_root(const Word* state) {
 
 StateId SearchBase::generate(StateId parent, std::uint32_t op, bool& is_new) {
   transition_.apply(registry_.get(parent), op, scratch_.data());
-  if (symmetry_ != nullptr) {
-    raw_successor_.assign(scratch_.begin(), scratch_.end());
-    symmetry_->canonicalise(scratch_.data(), symmetry_workspace_);
-  }
+  if (symmetry_ != nullptr) symmetry_->canonicalise(scratch_.data(), symmetry_workspace_);
   ++stats_.generated;
   const StateId known = registry_.find(scratch_.data());
   if (known != no_state) {

@@ -163,9 +163,6 @@ class SearchBase {
   bool unit_cost_;
   const ObjectSymmetry* symmetry_ = nullptr;
   ObjectSymmetry::Workspace symmetry_workspace_;
-  /// Under symmetry: the last successor generate() computed, before canonicalisation. It differs from its
-  /// parent only by the operator's effects, which is what novelty should see (and cheap for it).
-  std::vector<Word> raw_successor_;
 
  private:
   void grow_nodes();
