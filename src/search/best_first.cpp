@@ -8,7 +8,9 @@ BestFirstSearch::BestFirstSearch(const CompiledTask& task, const SuccessorGenera
     : SearchBase(task, generator, options, guard),
       evaluator_(evaluator),
       config_(std::move(config)),
-      preferred_mask_(task.operators.size(), false) {}
+      preferred_mask_(task.operators.size(), false) {
+  use_symmetry(config_.symmetry);
+}
 
 std::size_t BestFirstSearch::memory_bytes() const {
   return base_memory_bytes() + (open_.size() + preferred_open_.size()) * sizeof(Entry) * 2 + closed_.capacity() +
