@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "run_command.hpp"
 
@@ -19,6 +20,21 @@ TEST(SolveCommand, PrintsAPlanAndExitsZero) {
       run_plan_solve("solve '" + kDomains + "conditional-domain.pddl' '" + kDomains + "conditional-3joints-90.pddl'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("(increase-angle"), std::string::npos) << r.out;
+}
+
+TEST(SolveCommand, JsonReportsThePlanTimesAndTheProcessMemory) {
+  const auto r = run_plan_solve("solve '" + kDomains + "conditional-domain.pddl' '" + kDomains +
+                                "conditional-3joints-90.pddl' --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json out = nlohmann::json::parse(r.out);
+  EXPECT_EQ(out.at("status"), "solved");
+  EXPECT_EQ(out.at("plan").size(), out.at("plan_length").get<std::size_t>());
+  const nlohmann::json& statistics = out.at("statistics");
+  for (const char* key : {"parse_seconds", "grounding_seconds", "search_seconds", "total_seconds", "peak_memory_bytes",
+                          "peak_resident_bytes", "bytes_per_state", "bytes_per_node", "operators", "facts"})
+    EXPECT_TRUE(statistics.contains(key)) << key;
+  // The whole process's peak, parsing and grounding included: at least the megabyte a C++ process starts with.
+  EXPECT_GT(statistics.at("process_peak_resident_bytes").get<std::size_t>(), std::size_t{1} << 20);
 }
 
 TEST(SolveCommand, AnIncompleteEngineGivingUpIsNotCalledUnsolvable) {
