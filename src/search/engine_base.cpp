@@ -78,9 +78,10 @@ std::optional<Status> LimitGuard::check_now(std::size_t bytes_in_use) {
     statistics_.peak_resident_bytes = std::max(statistics_.peak_resident_bytes, resident_bytes_);
   }
   // Stop before the limit: pools grow by doubling between two checks, so stop when one more doubling of the
-  // engine's data on top of what the process holds would reach it.
+  // engine's data on top of what the process holds would reach it. The engine's data counts as held at least:
+  // pages freed earlier in the process and reused by the engine do not grow the resident set.
   const std::size_t held = resident_bytes_ > memory_baseline_bytes_ ? resident_bytes_ - memory_baseline_bytes_ : 0;
-  const std::size_t counted = resident_bytes_ != 0 ? held + bytes : 2 * bytes;
+  const std::size_t counted = resident_bytes_ != 0 ? std::max(held, bytes) + bytes : 2 * bytes;
   if (counted >= memory_limit_bytes_) return Status::memory_limit;
   return std::nullopt;
 }

@@ -655,20 +655,28 @@ class Instantiator {
     return true;
   }
 
-  /// One instance of a shift effect's (deleted, added) atom pair under a binding: the pair, or why there is none.
-  enum class ShiftInstance {
-    never_holds,  // the deleted atom is never true: the instance does nothing
-    no_target,    // the added atom cannot hold: the effect is no map
-    same_fact,    // deletes and re-adds one fact: nothing happens
-    pair,
-  };
-  ShiftInstance shift_instance(const LiftedAtom& from, const LiftedAtom& to, const std::uint32_t* binding,
-                               std::uint32_t& from_atom, std::uint32_t& to_atom) {
-    from_atom = find_atom(from, binding);
-    if (from_atom == AtomTable::npos || status_[from_atom] >= always_false) return ShiftInstance::never_holds;
-    to_atom = find_atom(to, binding);
-    if (to_atom == AtomTable::npos || status_[to_atom] >= always_false) return ShiftInstance::no_target;
-    return from_atom == to_atom ? ShiftInstance::same_fact : ShiftInstance::pair;
+  /// Calls `visit(from_atom, to_atom)` for every instance of the shift effect's (deleted, added) atom pair that
+  /// the join enumerates, skipping instances whose deleted atom never holds or that re-add the deleted fact.
+  /// Returns false, and stops visiting, when an added atom cannot hold: then the effect is no map.
+  template <typename Visit>
+  bool for_each_shift_pair(const LiftedEffect& effect, const JoinPlan& join, const std::vector<RuleAtom>& body,
+                           const std::vector<Filter>& filters, std::uint32_t* binding, Visit&& visit) {
+    const LiftedAtom& from = effect.del[0];
+    const LiftedAtom& to = effect.add[0];
+    bool ok = true;
+    auto found = [&](const std::uint32_t* b) {
+      if (!ok) return;
+      const std::uint32_t from_atom = find_atom(from, b);
+      if (from_atom == AtomTable::npos || status_[from_atom] >= always_false) return;  // never holds
+      const std::uint32_t to_atom = find_atom(to, b);
+      if (to_atom == AtomTable::npos || status_[to_atom] >= always_false) {
+        ok = false;
+        return;
+      }
+      if (from_atom != to_atom) visit(from_atom, to_atom);
+    };
+    datalog_.enumerate(join, body, filters, binding, found);
+    return ok;
   }
 
   /// Index into shift_lists_ of the effect's fact maps, or -1 when they are not maps.
@@ -678,21 +686,14 @@ class Instantiator {
     const LiftedAtom& to = effect.add[0];
     // (family of the source atom, source fact, target fact); the family is the source's other arguments
     std::vector<std::pair<std::vector<std::uint32_t>, std::pair<FactId, FactId>>> instances;
-    bool ok = true;
-    auto found = [&](const std::uint32_t* b) {
-      if (!ok) return;
-      std::uint32_t from_atom = 0;
-      std::uint32_t to_atom = 0;
-      const ShiftInstance kind = shift_instance(from, to, b, from_atom, to_atom);
-      ok = kind != ShiftInstance::no_target;
-      if (kind != ShiftInstance::pair) return;
-      std::vector<std::uint32_t> family;
-      const std::uint32_t* args = table_.args(from_atom);
-      for (std::size_t i = 0; i < from.args.size(); ++i)
-        if (from.args[i] == to.args[i]) family.push_back(args[i]);
-      instances.push_back({std::move(family), {status_[from_atom], status_[to_atom]}});
-    };
-    datalog_.enumerate(plan.plan, plan.body, plan.filters, binding, found);
+    const bool ok = for_each_shift_pair(
+        effect, plan.plan, plan.body, plan.filters, binding, [&](std::uint32_t from_atom, std::uint32_t to_atom) {
+          std::vector<std::uint32_t> family;
+          const std::uint32_t* args = table_.args(from_atom);
+          for (std::size_t i = 0; i < from.args.size(); ++i)
+            if (from.args[i] == to.args[i]) family.push_back(args[i]);
+          instances.push_back({std::move(family), {status_[from_atom], status_[to_atom]}});
+        });
     if (!ok) return -1;
     std::sort(instances.begin(), instances.end());
     instances.erase(std::unique(instances.begin(), instances.end()), instances.end());
@@ -742,19 +743,11 @@ class Instantiator {
   /// The fact map of one family (its arguments bound in `binding`): its id, -2 when empty, -1 when the
   /// pairs are no map.
   std::int64_t ground_family(const LiftedEffect& effect, const EffectPlan& plan, std::uint32_t* binding) {
-    const LiftedAtom& from = effect.del[0];
-    const LiftedAtom& to = effect.add[0];
     std::vector<std::pair<FactId, FactId>> pairs;
-    bool ok = true;
-    auto found = [&](const std::uint32_t* b) {
-      if (!ok) return;
-      std::uint32_t from_atom = 0;
-      std::uint32_t to_atom = 0;
-      const ShiftInstance kind = shift_instance(from, to, b, from_atom, to_atom);
-      ok = kind != ShiftInstance::no_target;
-      if (kind == ShiftInstance::pair) pairs.emplace_back(status_[from_atom], status_[to_atom]);
-    };
-    datalog_.enumerate(plan.value_plan, plan.value_body, plan.value_filters, binding, found);
+    const bool ok = for_each_shift_pair(effect, plan.value_plan, plan.value_body, plan.value_filters, binding,
+                                        [&](std::uint32_t from_atom, std::uint32_t to_atom) {
+                                          pairs.emplace_back(status_[from_atom], status_[to_atom]);
+                                        });
     if (!ok) return -1;
     std::sort(pairs.begin(), pairs.end());
     pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());

@@ -70,10 +70,7 @@ TEST(Limits, MemoryLimitGivesMemoryLimitStatus) {
     options.decompose = false;
     const SearchResult r = solve(t, options);
     EXPECT_EQ(r.status, Status::memory_limit) << name << ": " << r.message;
-    // The guard stops once the resident growth plus the engine's data reach the limit; when the process reuses
-    // pages freed by earlier tests the growth is near zero, and the data may pass the limit by what one check
-    // interval allocates.
-    EXPECT_LT(r.statistics.peak_memory_bytes, (8U << 20) + (8U << 20) / 16);
+    EXPECT_LT(r.statistics.peak_memory_bytes, 8U << 20);
     EXPECT_GT(r.statistics.peak_memory_bytes, 1U << 20);
   }
 }
