@@ -110,7 +110,7 @@ Outcome BestFirstSearch::run_eager() {
       for (std::uint32_t op : evaluator_.preferred()) preferred_ops.push_back(op);
       for (std::uint32_t op : preferred_ops) preferred_mask_[op] = true;
     }
-    generator_.applicable(registry_.get(state), applicable_);
+    collect_applicable(registry_.get(state));
     const std::vector<std::uint32_t> ops = applicable_;  // evaluators may call back into the generator
     for (std::uint32_t op : ops) {
       // Checked per successor too: one expansion may generate thousands of states that each cost an evaluation.
@@ -192,7 +192,7 @@ Outcome BestFirstSearch::run_lazy() {
     }
     preferred_ops.assign(evaluator_.preferred().begin(), evaluator_.preferred().end());
     for (std::uint32_t op : preferred_ops) preferred_mask_[op] = true;
-    generator_.applicable(registry_.get(state), applicable_);
+    collect_applicable(registry_.get(state));
     for (std::uint32_t op : applicable_) push({key, sequence_++, state, op}, preferred_mask_[op]);
     for (std::uint32_t op : preferred_ops) preferred_mask_[op] = false;
   }

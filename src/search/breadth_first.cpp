@@ -43,7 +43,7 @@ Outcome BreadthFirstSearch::run(const Word* start) {
     }
     const StateId state = queue[head++];
     ++stats_.expanded;
-    generator_.applicable(registry_.get(state), applicable_);
+    collect_applicable(registry_.get(state));
     for (std::uint32_t op : applicable_) {
       bool is_new = false;
       const StateId next = generate(state, op, is_new);

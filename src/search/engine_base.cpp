@@ -155,6 +155,11 @@ StateId SearchBase::generate(StateId parent, std::uint32_t op, bool& is_new) {
   return id;
 }
 
+void SearchBase::collect_applicable(const Word* state) {
+  generator_.applicable(state, applicable_);
+  if (symmetry_ != nullptr) symmetry_->drop_symmetric_operators(state, applicable_, symmetry_workspace_);
+}
+
 void SearchBase::set_node(StateId state, StateId parent, std::uint32_t op, std::int64_t g) {
   parent_[state] = parent;
   parent_op_[state] = op;

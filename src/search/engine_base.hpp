@@ -140,6 +140,9 @@ class SearchBase {
   void set_node(StateId state, StateId parent, std::uint32_t op, std::int64_t g);
   [[nodiscard]] std::vector<std::uint32_t> extract_plan(StateId goal) const;
   [[nodiscard]] std::int64_t plan_cost(const std::vector<std::uint32_t>& plan) const;
+  /// The operators applicable in `state`, written to applicable_; under a symmetry, without those whose
+  /// successors are swaps of another's.
+  void collect_applicable(const Word* state);
   /// The facts that hold in a state (for heuristics), written to true_facts_.
   void collect_true_facts(const Word* state);
   /// Bytes held by this search (registry, nodes, scratch); engines add their open lists.

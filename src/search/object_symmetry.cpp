@@ -229,9 +229,17 @@ ObjectSymmetry::ObjectSymmetry(const CompiledTask& task) : task_(task) {
       value_tables_.insert(value_tables_.end(), table.begin(), table.end());
     }
     if (!ok || pair.moves.empty()) continue;
-    for (const Move& m : pair.moves) pair.words.push_back(task.layout.word_of(m.to_var));
-    std::sort(pair.words.begin(), pair.words.end());
-    pair.words.erase(std::unique(pair.words.begin(), pair.words.end()), pair.words.end());
+    std::stable_sort(pair.moves.begin(), pair.moves.end(), [&](const Move& x, const Move& y) {
+      return task.layout.word_of(x.to_var) < task.layout.word_of(y.to_var);
+    });
+    for (std::uint32_t k = 0; k < pair.moves.size(); ++k) {
+      const std::uint32_t w = task.layout.word_of(pair.moves[k].to_var);
+      if (pair.words.empty() || pair.words.back() != w) {
+        pair.words.push_back(w);
+        pair.word_end.push_back(k);
+      }
+      pair.word_end.back() = k + 1;
+    }
     // Every operator touching a or b onto one with the renamed precondition, effects and cost.
     // An operator's precondition, effects and cost as one sequence (facts renamed when `rename`); false when
     // a renamed fact does not exist.
@@ -306,9 +314,52 @@ ObjectSymmetry::ObjectSymmetry(const CompiledTask& task) : task_(task) {
       }
       pair.breakers.push_back(op);
     }
-    if (ok) pairs_.push_back(std::move(pair));
+    if (!ok) continue;
+    group_breakers(pair);
+    pairs_.push_back(std::move(pair));
   }
   if (work > max_work) pairs_.clear();  // an incomplete analysis is not used
+  op_objects_begin_.push_back(0);
+  for (std::uint32_t op = 0; op < num_ops; ++op) {
+    for (const std::string& argument : t.op(op).arguments) op_objects_.push_back(object_id(argument));
+    op_objects_begin_.push_back(static_cast<std::uint32_t>(op_objects_.size()));
+  }
+  pairs_of_var_.resize(num_vars);
+  for (std::uint32_t p = 0; p < pairs_.size(); ++p)
+    for (const Move& m : pairs_[p].moves)
+      for (const std::uint32_t v : {m.from_var, m.to_var})
+        if (pairs_of_var_[v].empty() || pairs_of_var_[v].back() != p) pairs_of_var_[v].push_back(p);
+}
+
+void ObjectSymmetry::group_breakers(Pair& pair) const {
+  // Greedy cover: the precondition most uncovered breakers share guards them, until none is left.
+  std::vector<std::uint32_t> left = pair.breakers, grouped;
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> count;
+  auto killable = [&](const Condition& c) { return c.equal && !reachable_[c.var].empty(); };
+  while (!left.empty()) {
+    count.clear();
+    for (std::uint32_t op : left)
+      for (const Condition& c : task_.span(task_.operators[op].precondition))
+        if (killable(c)) ++count[{c.var, c.value}];
+    const auto best =
+        std::max_element(count.begin(), count.end(), [](const auto& x, const auto& y) { return x.second < y.second; });
+    Guard guard{best->first.first, best->first.second, static_cast<std::uint32_t>(grouped.size()), 0};
+    std::vector<std::uint32_t> rest;
+    for (std::uint32_t op : left) {
+      bool has = false;
+      for (const Condition& c : task_.span(task_.operators[op].precondition))
+        has = has || (killable(c) && c.var == guard.var && c.value == guard.value);
+      (has ? grouped : rest).push_back(op);
+    }
+    guard.end = static_cast<std::uint32_t>(grouped.size());
+    pair.guards.push_back(guard);
+    left.swap(rest);
+  }
+  pair.breakers.swap(grouped);
+}
+
+bool ObjectSymmetry::unreachable(const Word* state, std::uint32_t var, std::uint32_t value) const {
+  return ((reachable_[var][task_.layout.get(state, var)] >> value) & 1U) == 0;
 }
 
 bool ObjectSymmetry::dead(const Word* state, std::uint32_t op) const {
@@ -316,13 +367,23 @@ bool ObjectSymmetry::dead(const Word* state, std::uint32_t op) const {
   if (!o.satisfiable) return true;
   for (const Condition& c : task_.span(o.precondition)) {
     if (!c.equal || reachable_[c.var].empty()) continue;
-    if (((reachable_[c.var][task_.layout.get(state, c.var)] >> c.value) & 1U) == 0) return true;
+    if (unreachable(state, c.var, c.value)) return true;
   }
   return false;
 }
 
-bool ObjectSymmetry::breakers_dead(const Word* state, const Pair& pair) const {
-  return std::all_of(pair.breakers.begin(), pair.breakers.end(), [&](std::uint32_t op) { return dead(state, op); });
+template <class OpDead>
+bool ObjectSymmetry::breakers_dead(const Word* state, const Pair& pair, OpDead&& op_dead, std::uint32_t& hint) const {
+  if (hint < pair.breakers.size() && !op_dead(pair.breakers[hint])) return false;
+  for (const Guard& guard : pair.guards) {
+    if (unreachable(state, guard.var, guard.value)) continue;
+    for (std::uint32_t k = guard.begin; k < guard.end; ++k)
+      if (!op_dead(pair.breakers[k])) {
+        hint = k;
+        return false;
+      }
+  }
+  return true;
 }
 
 void ObjectSymmetry::canonicalise(Word* state, Workspace& workspace, std::vector<std::uint32_t>* swaps) const {
@@ -332,6 +393,7 @@ void ObjectSymmetry::canonicalise(Word* state, Workspace& workspace, std::vector
   image.resize(words);
   workspace.stamp.resize(task_.operators.size(), 0);
   workspace.dead.resize(task_.operators.size(), 0);
+  workspace.alive_hint.resize(pairs_.size(), 0);
   // Whether an operator is dead in `state`, computed once per state (a new call number after every swap).
   if (++workspace.call == 0) {
     std::fill(workspace.stamp.begin(), workspace.stamp.end(), 0);
@@ -344,37 +406,99 @@ void ObjectSymmetry::canonicalise(Word* state, Workspace& workspace, std::vector
     }
     return workspace.dead[op] != 0;
   };
-  // Each accepted swap makes the state lexicographically smaller, so this ends; the cap bounds the cost.
-  for (int round = 0; round < 64; ++round) {
-    bool changed = false;
-    for (std::uint32_t p = 0; p < pairs_.size(); ++p) {
+  // Each accepted swap makes the state lexicographically smaller, so this ends; the cap bounds the cost. The
+  // first round tries every pair; a later one only the pairs that read or write a variable some swap wrote.
+  std::vector<std::uint32_t>& queue = workspace.queue;
+  std::vector<std::uint32_t>& next_queue = workspace.next_queue;
+  workspace.pair_stamp.assign(pairs_.size(), 0);
+  queue.resize(pairs_.size());
+  for (std::uint32_t p = 0; p < pairs_.size(); ++p) queue[p] = p;
+  for (std::uint32_t round = 1; round <= 64 && !queue.empty(); ++round) {
+    next_queue.clear();
+    for (const std::uint32_t p : queue) {
       const Pair& pair = pairs_[p];
-      // The image differs from the state only in the pair's words: build and compare just those.
-      for (std::uint32_t w : pair.words) image[w] = state[w];
-      for (const Move& m : pair.moves)
-        task_.layout.set(image.data(), m.to_var, value_tables_[m.table + task_.layout.get(state, m.from_var)]);
+      // The image differs from the state only in the pair's words: compare them in order, each built just
+      // before, and stop at the first that differs.
       bool smaller = false;
-      for (std::uint32_t w : pair.words)
+      for (std::uint32_t i = 0, k = 0; i < pair.words.size(); ++i) {
+        const std::uint32_t w = pair.words[i];
+        image[w] = state[w];
+        for (; k < pair.word_end[i]; ++k) {
+          const Move& m = pair.moves[k];
+          task_.layout.set(image.data(), m.to_var, value_tables_[m.table + task_.layout.get(state, m.from_var)]);
+        }
         if (image[w] != state[w]) {
           smaller = image[w] < state[w];
           break;
         }
+      }
       if (!smaller) continue;
-      if (!std::all_of(pair.breakers.begin(), pair.breakers.end(), dead_here)) continue;
+      if (!breakers_dead(state, pair, dead_here, workspace.alive_hint[p])) continue;
       std::copy(state, state + words, image.begin());
       for (const Move& m : pair.moves)
         task_.layout.set(image.data(), m.to_var, value_tables_[m.table + task_.layout.get(state, m.from_var)]);
-      if (!breakers_dead(image.data(), pair)) continue;
+      if (!breakers_dead(
+              image.data(), pair, [&](std::uint32_t op) { return dead(image.data(), op); }, workspace.alive_hint[p]))
+        continue;
       std::copy(image.begin(), image.end(), state);
       if (swaps != nullptr) swaps->push_back(p);
       if (++workspace.call == 0) {
         std::fill(workspace.stamp.begin(), workspace.stamp.end(), 0);
         workspace.call = 1;
       }
-      changed = true;
+      for (const Move& m : pair.moves)
+        for (const std::uint32_t q : pairs_of_var_[m.to_var])
+          if (workspace.pair_stamp[q] != round) {
+            workspace.pair_stamp[q] = round;
+            next_queue.push_back(q);
+          }
     }
-    if (!changed) break;
+    queue.swap(next_queue);
   }
+}
+
+void ObjectSymmetry::drop_symmetric_operators(const Word* state, std::vector<std::uint32_t>& ops,
+                                              Workspace& workspace) const {
+  if (pairs_.empty() || ops.size() < 2) return;
+  // The pairs whose swap maps `state` onto itself (with their breakers dead: a symmetry of all that can follow).
+  std::vector<std::vector<std::uint32_t>>& twins = workspace.smaller_twins;
+  twins.resize(objects_.size());
+  for (const std::uint32_t o : workspace.objects_with_twins) twins[o].clear();
+  workspace.objects_with_twins.clear();
+  std::vector<Word>& image = workspace.image;
+  image.resize(task_.layout.words());
+  workspace.alive_hint.resize(pairs_.size(), 0);
+  for (std::uint32_t p = 0; p < pairs_.size(); ++p) {
+    const Pair& pair = pairs_[p];
+    bool fixed = true;
+    for (std::uint32_t i = 0, k = 0; i < pair.words.size() && fixed; ++i) {
+      const std::uint32_t w = pair.words[i];
+      image[w] = state[w];
+      for (; k < pair.word_end[i]; ++k) {
+        const Move& m = pair.moves[k];
+        task_.layout.set(image.data(), m.to_var, value_tables_[m.table + task_.layout.get(state, m.from_var)]);
+      }
+      fixed = image[w] == state[w];
+    }
+    if (!fixed || !breakers_dead(
+                      state, pair, [&](std::uint32_t op) { return dead(state, op); }, workspace.alive_hint[p]))
+      continue;
+    const std::uint32_t low = std::min(pair.a, pair.b), high = std::max(pair.a, pair.b);
+    if (twins[high].empty()) workspace.objects_with_twins.push_back(high);
+    twins[high].push_back(low);
+  }
+  if (workspace.objects_with_twins.empty()) return;
+  // An operator naming `high` but not its twin `low` has the image naming `low` instead, applicable too. Each such
+  // step lowers the objects named, so a chain of them ends at an operator that is kept.
+  auto redundant = [&](std::uint32_t op) {
+    const std::uint32_t* begin = op_objects_.data() + op_objects_begin_[op];
+    const std::uint32_t* end = op_objects_.data() + op_objects_begin_[op + 1];
+    for (const std::uint32_t* x = begin; x != end; ++x)
+      for (const std::uint32_t low : twins[*x])
+        if (std::find(begin, end, low) == end) return true;
+    return false;
+  };
+  ops.erase(std::remove_if(ops.begin(), ops.end(), redundant), ops.end());
 }
 
 std::vector<std::uint32_t> ObjectSymmetry::original_plan(const std::vector<const Word*>& states,

@@ -33,11 +33,20 @@ class ObjectSymmetry {
     std::vector<Word> image;
     std::vector<std::uint32_t> stamp;  // per operator: the call in which `dead` was computed
     std::vector<std::uint8_t> dead;
+    std::vector<std::uint32_t> alive_hint;  // per pair: the breaker last found alive (states in a row are alike)
+    std::vector<std::uint32_t> pair_stamp;  // per pair: the round it was queued for the next in
+    std::vector<std::uint32_t> queue, next_queue;
+    std::vector<std::vector<std::uint32_t>> smaller_twins;  // per object: the smaller objects a fixing swap maps to it
+    std::vector<std::uint32_t> objects_with_twins;
     std::uint32_t call = 0;
   };
   /// Replaces `state` by a smaller equivalent state, appending the pairs swapped (in order) to `swaps` when
   /// given.
   void canonicalise(Word* state, Workspace& workspace, std::vector<std::uint32_t>* swaps = nullptr) const;
+
+  /// Removes from `ops` (operators applicable in `state`) those that a swap fixing `state` maps onto an
+  /// operator with a smaller object in place of a larger one: their successors are swaps of the one kept.
+  void drop_symmetric_operators(const Word* state, std::vector<std::uint32_t>& ops, Workspace& workspace) const;
 
   /// The plan in the original state space for a path found over canonical states: `ops[k]` was applied to
   /// `states[k]` (states[0] the initial state, not canonicalised; states[k+1] = canonicalise(successor); the
@@ -51,23 +60,38 @@ class ObjectSymmetry {
     std::uint32_t from_var = 0, to_var = 0;
     std::uint32_t table = 0;  // into value_tables_: value of to_var by value of from_var
   };
+  // A precondition shared by breakers[begin, end): when its value is unreachable they are all dead, and only
+  // otherwise are they checked one by one.
+  struct Guard {
+    std::uint32_t var = 0, value = 0;
+    std::uint32_t begin = 0, end = 0;
+  };
   struct Pair {
     std::uint32_t a = 0, b = 0;  // object ids
     std::vector<Move> moves;
     std::vector<std::uint32_t> words;     // the words the moves write, increasing
-    std::vector<std::uint32_t> breakers;  // operators without a matching image
+    std::vector<std::uint32_t> word_end;  // moves[word_end[i-1], word_end[i]) write words[i] (moves by word)
+    std::vector<std::uint32_t> breakers;  // operators without a matching image, grouped by guard
+    std::vector<Guard> guards;            // cover every breaker
   };
+  [[nodiscard]] bool unreachable(const Word* state, std::uint32_t var, std::uint32_t value) const;
   [[nodiscard]] bool dead(const Word* state, std::uint32_t op) const;
-  [[nodiscard]] bool breakers_dead(const Word* state, const Pair& pair) const;
+  // Whether every breaker of `pair` is dead in `state`; `op_dead` answers for one operator. `hint` is a
+  // breaker index to try first, set to the one found alive.
+  template <class OpDead>
+  [[nodiscard]] bool breakers_dead(const Word* state, const Pair& pair, OpDead&& op_dead, std::uint32_t& hint) const;
+  void group_breakers(Pair& pair) const;
   [[nodiscard]] std::uint32_t object_id(const std::string& name) const;
   [[nodiscard]] std::string operator_key(std::uint32_t op, const std::vector<std::uint32_t>& renaming) const;
 
   const CompiledTask& task_;
   std::vector<Pair> pairs_;
   std::vector<std::uint32_t> value_tables_;
+  std::vector<std::vector<std::uint32_t>> pairs_of_var_;  // per variable: the pairs whose moves read or write it
   // Per variable, the values reachable from each value in its domain transition graph (variables of at most
   // 64 values; larger ones count as fully reachable).
   std::vector<std::vector<std::uint64_t>> reachable_;
+  std::vector<std::uint32_t> op_objects_begin_, op_objects_;  // per operator: the objects of its arguments
   std::vector<std::string> objects_;
   std::unordered_map<std::string, std::uint32_t> object_ids_;
   std::unordered_map<std::string, std::uint32_t> operator_index_;  // "name obj obj ..." -> operator

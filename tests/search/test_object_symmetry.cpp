@@ -5,6 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <set>
+
+#include "search/object_symmetry.hpp"
+#include "search/successor_generator.hpp"
 #include "search_test_support.hpp"
 
 namespace artiplan::search {
@@ -98,6 +103,49 @@ TEST(ObjectSymmetry, ObjectsNamedInTheGoalAreNotSwapped) {
   EXPECT_EQ(reduced.plan.size(), plain.plan.size());
   const plan::ValidationResult check = testing::validate_plan(loaded, reduced.plan);
   EXPECT_TRUE(check.valid) << check.failed_condition;
+}
+
+TEST(ObjectSymmetry, OperatorsWithSwappedSuccessorsAreDroppedOnce) {
+  // Three crates unpacked at h and one still in stock: carrying any unpacked crate to a gives swaps of the same
+  // state, so one carry is kept; the unpack (its crate is not interchangeable yet) is kept too.
+  const testing::LoadedTask loaded = testing::load_task_strings(domain, problem(4, "(stocked a) (stocked b)"));
+  const detail::CompiledTask compiled(loaded.task);
+  const detail::SuccessorGenerator generator(compiled);
+  const detail::ObjectSymmetry symmetry(compiled);
+  ASSERT_FALSE(symmetry.empty());
+  detail::Transition transition(compiled);
+  std::vector<detail::Word> state(compiled.layout.words()), next(compiled.layout.words());
+  transition.initial_state(state.data());
+  std::vector<std::uint32_t> ops;
+  for (int unpacked = 0; unpacked < 3; ++unpacked) {
+    generator.applicable(state.data(), ops);
+    ASSERT_EQ(ops.size(), 1U + static_cast<std::size_t>(unpacked) * 2);  // the unpack; to a and store per crate
+    const auto unpack =
+        std::find_if(ops.begin(), ops.end(), [&](std::uint32_t op) { return loaded.task.op(op).name == "unpack"; });
+    ASSERT_NE(unpack, ops.end());
+    transition.apply(state.data(), *unpack, next.data());
+    state.swap(next);
+  }
+  generator.applicable(state.data(), ops);
+  ASSERT_EQ(ops.size(), 7U);  // unpack c4; carry c1..c3 to a; store c1..c3 at h
+  detail::ObjectSymmetry::Workspace workspace;
+  std::vector<std::uint32_t> kept = ops;
+  symmetry.drop_symmetric_operators(state.data(), kept, workspace);
+  std::vector<std::string> names;
+  for (std::uint32_t op : kept) names.push_back(std::string(loaded.task.op(op).name));
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"carry", "store", "unpack"}));
+  // What is dropped leads to swaps of what is kept: the canonical successors coincide.
+  auto canonical_successors = [&](const std::vector<std::uint32_t>& list) {
+    std::set<std::vector<detail::Word>> out;
+    for (std::uint32_t op : list) {
+      transition.apply(state.data(), op, next.data());
+      symmetry.canonicalise(next.data(), workspace);
+      out.insert(next);
+    }
+    return out;
+  };
+  EXPECT_EQ(canonical_successors(kept), canonical_successors(ops));
 }
 
 }  // namespace
