@@ -134,7 +134,10 @@ StateId SearchBase::add_root(const Word* state) {
 
 StateId SearchBase::generate(StateId parent, std::uint32_t op, bool& is_new) {
   transition_.apply(registry_.get(parent), op, scratch_.data());
-  if (symmetry_ != nullptr) symmetry_->canonicalise(scratch_.data(), symmetry_workspace_);
+  // A root is stored as it is; every other state is a fixed point of canonicalise().
+  if (symmetry_ != nullptr)
+    symmetry_->canonicalise(scratch_.data(), symmetry_workspace_, nullptr,
+                            parent_[parent] == no_state ? nullptr : registry_.get(parent));
   ++stats_.generated;
   const StateId known = registry_.find(scratch_.data());
   if (known != no_state) {

@@ -325,10 +325,23 @@ ObjectSymmetry::ObjectSymmetry(const CompiledTask& task) : task_(task) {
     op_objects_begin_.push_back(static_cast<std::uint32_t>(op_objects_.size()));
   }
   pairs_of_var_.resize(num_vars);
-  for (std::uint32_t p = 0; p < pairs_.size(); ++p)
-    for (const Move& m : pairs_[p].moves)
+  pairs_moving_var_.resize(num_vars);
+  for (std::uint32_t p = 0; p < pairs_.size(); ++p) {
+    auto add = [&](std::uint32_t v) {
+      if (pairs_of_var_[v].empty() || pairs_of_var_[v].back() != p) pairs_of_var_[v].push_back(p);
+    };
+    for (const Move& m : pairs_[p].moves) {
+      add(m.from_var);
+      add(m.to_var);
       for (const std::uint32_t v : {m.from_var, m.to_var})
-        if (pairs_of_var_[v].empty() || pairs_of_var_[v].back() != p) pairs_of_var_[v].push_back(p);
+        if (pairs_moving_var_[v].empty() || pairs_moving_var_[v].back() != p) pairs_moving_var_[v].push_back(p);
+    }
+    for (const std::uint32_t op : pairs_[p].breakers)
+      for (const Condition& c : task.span(task.operators[op].precondition))
+        if (c.equal && !reachable_[c.var].empty()) add(c.var);
+  }
+  vars_of_word_.resize(task.layout.words());
+  for (std::uint32_t v = 0; v < num_vars; ++v) vars_of_word_[task.layout.word_of(v)].push_back(v);
 }
 
 void ObjectSymmetry::group_breakers(Pair& pair) const {
@@ -386,7 +399,8 @@ bool ObjectSymmetry::breakers_dead(const Word* state, const Pair& pair, OpDead&&
   return true;
 }
 
-void ObjectSymmetry::canonicalise(Word* state, Workspace& workspace, std::vector<std::uint32_t>* swaps) const {
+void ObjectSymmetry::canonicalise(Word* state, Workspace& workspace, std::vector<std::uint32_t>* swaps,
+                                  const Word* parent) const {
   if (pairs_.empty()) return;
   const std::uint32_t words = task_.layout.words();
   std::vector<Word>& image = workspace.image;
@@ -406,13 +420,30 @@ void ObjectSymmetry::canonicalise(Word* state, Workspace& workspace, std::vector
     }
     return workspace.dead[op] != 0;
   };
-  // Each accepted swap makes the state lexicographically smaller, so this ends; the cap bounds the cost. The
-  // first round tries every pair; a later one only the pairs that read or write a variable some swap wrote.
+  // Each accepted swap makes the state lexicographically smaller, so this ends; the cap bounds the cost. A
+  // pair's swap depends only on its variables (pairs_of_var_), so a round tries the pairs of the variables
+  // changed since they were last tried: every pair at first, or from a fixed-point parent those of the
+  // variables the step changed; then those of the variables each swap wrote.
   std::vector<std::uint32_t>& queue = workspace.queue;
   std::vector<std::uint32_t>& next_queue = workspace.next_queue;
   workspace.pair_stamp.assign(pairs_.size(), 0);
-  queue.resize(pairs_.size());
-  for (std::uint32_t p = 0; p < pairs_.size(); ++p) queue[p] = p;
+  queue.clear();
+  if (parent == nullptr) {
+    for (std::uint32_t p = 0; p < pairs_.size(); ++p) queue.push_back(p);
+  } else {
+    for (std::uint32_t w = 0; w < words; ++w) {
+      if (state[w] == parent[w]) continue;
+      for (const std::uint32_t v : vars_of_word_[w]) {
+        if (task_.layout.get(state, v) == task_.layout.get(parent, v)) continue;
+        for (const std::uint32_t q : pairs_of_var_[v])
+          if (workspace.pair_stamp[q] != 1) {
+            workspace.pair_stamp[q] = 1;
+            queue.push_back(q);
+          }
+      }
+    }
+    std::fill(workspace.pair_stamp.begin(), workspace.pair_stamp.end(), 0);
+  }
   for (std::uint32_t round = 1; round <= 64 && !queue.empty(); ++round) {
     next_queue.clear();
     for (const std::uint32_t p : queue) {
@@ -447,7 +478,7 @@ void ObjectSymmetry::canonicalise(Word* state, Workspace& workspace, std::vector
         workspace.call = 1;
       }
       for (const Move& m : pair.moves)
-        for (const std::uint32_t q : pairs_of_var_[m.to_var])
+        for (const std::uint32_t q : pairs_moving_var_[m.to_var])
           if (workspace.pair_stamp[q] != round) {
             workspace.pair_stamp[q] = round;
             next_queue.push_back(q);
@@ -516,10 +547,15 @@ std::vector<std::uint32_t> ObjectSymmetry::original_plan(const std::vector<const
     const auto it = operator_index_.find(operator_key(ops[k], from_canonical));
     if (it == operator_index_.end()) throw std::logic_error("object symmetry: an operator has no original");
     plan.push_back(it->second);
-    transition.apply(states[k], ops[k], next.data());
-    swaps.clear();
-    canonicalise(next.data(), workspace, &swaps);
-    if (k + 1 < states.size() && !std::equal(next.begin(), next.end(), states[k + 1]))
+    // As the search computed it: from the parent's fixed point, or from scratch (the initial state, or a parent
+    // expanded before its own node was set).
+    auto successor_of = [&](const Word* parent) {
+      transition.apply(states[k], ops[k], next.data());
+      swaps.clear();
+      canonicalise(next.data(), workspace, &swaps, parent);
+      return k + 1 >= states.size() || std::equal(next.begin(), next.end(), states[k + 1]);
+    };
+    if (!successor_of(k == 0 ? nullptr : states[k]) && (k == 0 || !successor_of(nullptr)))
       throw std::logic_error("object symmetry: a stored state is not the canonical successor");
     for (std::uint32_t p : swaps) std::swap(from_canonical[pairs_[p].a], from_canonical[pairs_[p].b]);
   }

@@ -41,16 +41,18 @@ class ObjectSymmetry {
     std::uint32_t call = 0;
   };
   /// Replaces `state` by a smaller equivalent state, appending the pairs swapped (in order) to `swaps` when
-  /// given.
-  void canonicalise(Word* state, Workspace& workspace, std::vector<std::uint32_t>* swaps = nullptr) const;
+  /// given. The result is a fixed point: no single swap makes it smaller. `parent`, when given, is such a fixed
+  /// point that `state` was reached from: then only the pairs whose variables differ from it are tried first.
+  void canonicalise(Word* state, Workspace& workspace, std::vector<std::uint32_t>* swaps = nullptr,
+                    const Word* parent = nullptr) const;
 
   /// Removes from `ops` (operators applicable in `state`) those that a swap fixing `state` maps onto an
   /// operator with a smaller object in place of a larger one: their successors are swaps of the one kept.
   void drop_symmetric_operators(const Word* state, std::vector<std::uint32_t>& ops, Workspace& workspace) const;
 
   /// The plan in the original state space for a path found over canonical states: `ops[k]` was applied to
-  /// `states[k]` (states[0] the initial state, not canonicalised; states[k+1] = canonicalise(successor); the
-  /// last state may be left out).
+  /// `states[k]` (states[0] the initial state, not canonicalised; states[k+1] = canonicalise(successor), with
+  /// states[k] as the parent for k > 0; the last state may be left out).
   /// Throws std::logic_error if the mapped plan does not reach the goal (a bug).
   [[nodiscard]] std::vector<std::uint32_t> original_plan(const std::vector<const Word*>& states,
                                                          const std::vector<std::uint32_t>& ops) const;
@@ -87,7 +89,11 @@ class ObjectSymmetry {
   const CompiledTask& task_;
   std::vector<Pair> pairs_;
   std::vector<std::uint32_t> value_tables_;
-  std::vector<std::vector<std::uint32_t>> pairs_of_var_;  // per variable: the pairs whose moves read or write it
+  // Per variable: the pairs whose swap it decides (their moves read or write it, or a breaker's precondition
+  // that can become unreachable is on it).
+  std::vector<std::vector<std::uint32_t>> pairs_of_var_;
+  std::vector<std::vector<std::uint32_t>> pairs_moving_var_;  // per variable: the pairs whose moves read or write it
+  std::vector<std::vector<std::uint32_t>> vars_of_word_;
   // Per variable, the values reachable from each value in its domain transition graph (variables of at most
   // 64 values; larger ones count as fully reachable).
   std::vector<std::vector<std::uint64_t>> reachable_;
