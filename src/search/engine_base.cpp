@@ -134,7 +134,7 @@ StateId SearchBase::add_root(const Word* state) {
 
 StateId SearchBase::generate(StateId parent, std::uint32_t op, bool& is_new) {
   transition_.apply(registry_.get(parent), op, scratch_.data());
-  // A root is stored as it is; every other state is a fixed point of canonicalise().
+  // A root is stored as it is; every other state is canonical, so its successors start from it.
   if (symmetry_ != nullptr)
     symmetry_->canonicalise(scratch_.data(), symmetry_workspace_, nullptr,
                             parent_[parent] == no_state ? nullptr : registry_.get(parent));

@@ -422,7 +422,7 @@ void ObjectSymmetry::canonicalise(Word* state, Workspace& workspace, std::vector
   };
   // Each accepted swap makes the state lexicographically smaller, so this ends; the cap bounds the cost. A
   // pair's swap depends only on its variables (pairs_of_var_), so a round tries the pairs of the variables
-  // changed since they were last tried: every pair at first, or from a fixed-point parent those of the
+  // changed since they were last tried: every pair at first, or from a canonical parent those of the
   // variables the step changed; then those of the variables each swap wrote.
   std::vector<std::uint32_t>& queue = workspace.queue;
   std::vector<std::uint32_t>& next_queue = workspace.next_queue;
@@ -547,7 +547,7 @@ std::vector<std::uint32_t> ObjectSymmetry::original_plan(const std::vector<const
     const auto it = operator_index_.find(operator_key(ops[k], from_canonical));
     if (it == operator_index_.end()) throw std::logic_error("object symmetry: an operator has no original");
     plan.push_back(it->second);
-    // As the search computed it: from the parent's fixed point, or from scratch (the initial state, or a parent
+    // As the search computed it: from the canonical parent, or from scratch (the initial state, or a parent
     // expanded before its own node was set).
     auto successor_of = [&](const Word* parent) {
       transition.apply(states[k], ops[k], next.data());

@@ -41,8 +41,8 @@ class ObjectSymmetry {
     std::uint32_t call = 0;
   };
   /// Replaces `state` by a smaller equivalent state, appending the pairs swapped (in order) to `swaps` when
-  /// given. The result is a fixed point: no single swap makes it smaller. `parent`, when given, is such a fixed
-  /// point that `state` was reached from: then only the pairs whose variables differ from it are tried first.
+  /// given. `parent`, when given, is the canonical form of the state that `state` was reached from: then the
+  /// pairs whose variables do not differ from it are not tried first (they were tried on it).
   void canonicalise(Word* state, Workspace& workspace, std::vector<std::uint32_t>* swaps = nullptr,
                     const Word* parent = nullptr) const;
 
