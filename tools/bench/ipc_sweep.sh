@@ -49,7 +49,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 if [ $# -gt 0 ]; then dirs=("$@"); else dirs=("$ipc"/*/); fi
 for dir in "${dirs[@]}"; do
-  case $dir in /*) ;; *) dir=$ipc/$dir ;; esac
+  case $dir in /*) ;; *) [ -d "$dir" ] || dir=$ipc/$dir ;; esac  # a domain name, or a path as given
   dir=${dir%/}
   name=$(basename "$dir")
   timeouts=0 k=0
