@@ -8,7 +8,9 @@
 // tanks) are allowed when they can never apply again from s: some precondition value is unreachable in its
 // variable's domain transition graph from the value in s. Then s and its swapped image have isomorphic futures,
 // and a search may keep one of them. canonicalise() swaps pairs while that makes the packed state smaller, so
-// states that differ only in which of such objects plays which role are usually stored once.
+// states that differ only in which of such objects plays which role are usually stored once; and
+// drop_symmetric_operators() keeps a search from generating the successors that a swap fixing the expanded
+// state maps onto each other (making a sandwich from one of 13 identical bread portions is one operator, not 13).
 
 #include <cstdint>
 #include <string>
