@@ -327,18 +327,17 @@ ObjectSymmetry::ObjectSymmetry(const CompiledTask& task) : task_(task) {
   pairs_of_var_.resize(num_vars);
   pairs_moving_var_.resize(num_vars);
   for (std::uint32_t p = 0; p < pairs_.size(); ++p) {
-    auto add = [&](std::uint32_t v) {
-      if (pairs_of_var_[v].empty() || pairs_of_var_[v].back() != p) pairs_of_var_[v].push_back(p);
+    auto add = [p](std::vector<std::uint32_t>& pairs) {
+      if (pairs.empty() || pairs.back() != p) pairs.push_back(p);
     };
-    for (const Move& m : pairs_[p].moves) {
-      add(m.from_var);
-      add(m.to_var);
-      for (const std::uint32_t v : {m.from_var, m.to_var})
-        if (pairs_moving_var_[v].empty() || pairs_moving_var_[v].back() != p) pairs_moving_var_[v].push_back(p);
-    }
+    for (const Move& m : pairs_[p].moves)
+      for (const std::uint32_t v : {m.from_var, m.to_var}) {
+        add(pairs_of_var_[v]);
+        add(pairs_moving_var_[v]);
+      }
     for (const std::uint32_t op : pairs_[p].breakers)
       for (const Condition& c : task.span(task.operators[op].precondition))
-        if (c.equal && !reachable_[c.var].empty()) add(c.var);
+        if (c.equal && !reachable_[c.var].empty()) add(pairs_of_var_[c.var]);
   }
   vars_of_word_.resize(task.layout.words());
   for (std::uint32_t v = 0; v < num_vars; ++v) vars_of_word_[task.layout.word_of(v)].push_back(v);
@@ -369,6 +368,21 @@ void ObjectSymmetry::group_breakers(Pair& pair) const {
     left.swap(rest);
   }
   pair.breakers.swap(grouped);
+}
+
+int ObjectSymmetry::compare_image(const Word* state, const Pair& pair, std::vector<Word>& image) const {
+  // The image differs from the state only in the pair's words: compare them in order, each built just before,
+  // and stop at the first that differs.
+  for (std::uint32_t i = 0, k = 0; i < pair.words.size(); ++i) {
+    const std::uint32_t w = pair.words[i];
+    image[w] = state[w];
+    for (; k < pair.word_end[i]; ++k) {
+      const Move& m = pair.moves[k];
+      task_.layout.set(image.data(), m.to_var, value_tables_[m.table + task_.layout.get(state, m.from_var)]);
+    }
+    if (image[w] != state[w]) return image[w] < state[w] ? -1 : 1;
+  }
+  return 0;
 }
 
 bool ObjectSymmetry::unreachable(const Word* state, std::uint32_t var, std::uint32_t value) const {
@@ -426,6 +440,7 @@ void ObjectSymmetry::canonicalise(Word* state, Workspace& workspace, std::vector
   // variables the step changed; then those of the variables each swap wrote.
   std::vector<std::uint32_t>& queue = workspace.queue;
   std::vector<std::uint32_t>& next_queue = workspace.next_queue;
+  constexpr std::uint32_t max_rounds = 64, first_queue = max_rounds + 1;  // pair_stamp marks: the queue it is in
   workspace.pair_stamp.assign(pairs_.size(), 0);
   queue.clear();
   if (parent == nullptr) {
@@ -436,34 +451,18 @@ void ObjectSymmetry::canonicalise(Word* state, Workspace& workspace, std::vector
       for (const std::uint32_t v : vars_of_word_[w]) {
         if (task_.layout.get(state, v) == task_.layout.get(parent, v)) continue;
         for (const std::uint32_t q : pairs_of_var_[v])
-          if (workspace.pair_stamp[q] != 1) {
-            workspace.pair_stamp[q] = 1;
+          if (workspace.pair_stamp[q] != first_queue) {
+            workspace.pair_stamp[q] = first_queue;
             queue.push_back(q);
           }
       }
     }
-    std::fill(workspace.pair_stamp.begin(), workspace.pair_stamp.end(), 0);
   }
-  for (std::uint32_t round = 1; round <= 64 && !queue.empty(); ++round) {
+  for (std::uint32_t round = 1; round <= max_rounds && !queue.empty(); ++round) {
     next_queue.clear();
     for (const std::uint32_t p : queue) {
       const Pair& pair = pairs_[p];
-      // The image differs from the state only in the pair's words: compare them in order, each built just
-      // before, and stop at the first that differs.
-      bool smaller = false;
-      for (std::uint32_t i = 0, k = 0; i < pair.words.size(); ++i) {
-        const std::uint32_t w = pair.words[i];
-        image[w] = state[w];
-        for (; k < pair.word_end[i]; ++k) {
-          const Move& m = pair.moves[k];
-          task_.layout.set(image.data(), m.to_var, value_tables_[m.table + task_.layout.get(state, m.from_var)]);
-        }
-        if (image[w] != state[w]) {
-          smaller = image[w] < state[w];
-          break;
-        }
-      }
-      if (!smaller) continue;
+      if (compare_image(state, pair, image) >= 0) continue;
       if (!breakers_dead(state, pair, dead_here, workspace.alive_hint[p])) continue;
       std::copy(state, state + words, image.begin());
       for (const Move& m : pair.moves)
@@ -501,18 +500,9 @@ void ObjectSymmetry::drop_symmetric_operators(const Word* state, std::vector<std
   workspace.alive_hint.resize(pairs_.size(), 0);
   for (std::uint32_t p = 0; p < pairs_.size(); ++p) {
     const Pair& pair = pairs_[p];
-    bool fixed = true;
-    for (std::uint32_t i = 0, k = 0; i < pair.words.size() && fixed; ++i) {
-      const std::uint32_t w = pair.words[i];
-      image[w] = state[w];
-      for (; k < pair.word_end[i]; ++k) {
-        const Move& m = pair.moves[k];
-        task_.layout.set(image.data(), m.to_var, value_tables_[m.table + task_.layout.get(state, m.from_var)]);
-      }
-      fixed = image[w] == state[w];
-    }
-    if (!fixed || !breakers_dead(
-                      state, pair, [&](std::uint32_t op) { return dead(state, op); }, workspace.alive_hint[p]))
+    if (compare_image(state, pair, image) != 0 ||
+        !breakers_dead(
+            state, pair, [&](std::uint32_t op) { return dead(state, op); }, workspace.alive_hint[p]))
       continue;
     const std::uint32_t low = std::min(pair.a, pair.b), high = std::max(pair.a, pair.b);
     if (twins[high].empty()) workspace.objects_with_twins.push_back(high);
@@ -547,15 +537,11 @@ std::vector<std::uint32_t> ObjectSymmetry::original_plan(const std::vector<const
     const auto it = operator_index_.find(operator_key(ops[k], from_canonical));
     if (it == operator_index_.end()) throw std::logic_error("object symmetry: an operator has no original");
     plan.push_back(it->second);
-    // As the search computed it: from the canonical parent, or from scratch (the initial state, or a parent
-    // expanded before its own node was set).
-    auto successor_of = [&](const Word* parent) {
-      transition.apply(states[k], ops[k], next.data());
-      swaps.clear();
-      canonicalise(next.data(), workspace, &swaps, parent);
-      return k + 1 >= states.size() || std::equal(next.begin(), next.end(), states[k + 1]);
-    };
-    if (!successor_of(k == 0 ? nullptr : states[k]) && (k == 0 || !successor_of(nullptr)))
+    // As the search computed it: from scratch after the initial state, from the canonical parent after others.
+    transition.apply(states[k], ops[k], next.data());
+    swaps.clear();
+    canonicalise(next.data(), workspace, &swaps, k == 0 ? nullptr : states[k]);
+    if (k + 1 < states.size() && !std::equal(next.begin(), next.end(), states[k + 1]))
       throw std::logic_error("object symmetry: a stored state is not the canonical successor");
     for (std::uint32_t p : swaps) std::swap(from_canonical[pairs_[p].a], from_canonical[pairs_[p].b]);
   }

@@ -78,6 +78,9 @@ class ObjectSymmetry {
     std::vector<std::uint32_t> breakers;  // operators without a matching image, grouped by guard
     std::vector<Guard> guards;            // cover every breaker
   };
+  // How the pair's swap of `state` compares with it: < 0 smaller, 0 the same, > 0 larger (the words compared are
+  // written to `image`).
+  [[nodiscard]] int compare_image(const Word* state, const Pair& pair, std::vector<Word>& image) const;
   [[nodiscard]] bool unreachable(const Word* state, std::uint32_t var, std::uint32_t value) const;
   [[nodiscard]] bool dead(const Word* state, std::uint32_t op) const;
   // Whether every breaker of `pair` is dead in `state`; `op_dead` answers for one operator. `hint` is a

@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <unordered_map>
-#include <unordered_set>
 
 #include "artiplan/task/grounder.hpp"
 #include "task/atom_table.hpp"
