@@ -155,12 +155,6 @@ ObjectSymmetry::ObjectSymmetry(const CompiledTask& task) : task_(task) {
   // Candidate pairs: objects with the same roles (same predicates and argument positions, same counts).
   std::map<std::set<std::string>, std::vector<std::uint32_t>> groups;
   for (std::uint32_t o = 0; o < num_objects; ++o) groups[roles[o]].push_back(o);
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> candidates;
-  for (const auto& [signature, members] : groups)
-    for (std::size_t i = 0; i < members.size(); ++i)
-      for (std::size_t j = i + 1; j < members.size() && candidates.size() < max_pairs; ++j)
-        candidates.emplace_back(members[i], members[j]);
-
   std::vector<task::Literal> goal(t.goal().begin(), t.goal().end());
   auto literal_less = [](const task::Literal& x, const task::Literal& y) {
     return x.fact != y.fact ? x.fact < y.fact : x.positive < y.positive;
@@ -168,8 +162,9 @@ ObjectSymmetry::ObjectSymmetry(const CompiledTask& task) : task_(task) {
   std::sort(goal.begin(), goal.end(), literal_less);
   std::size_t work = 0;
   std::vector<std::uint32_t> renaming(num_objects);
-  for (const auto& [a, b] : candidates) {
-    if (work > max_work) break;
+  // Whether swapping a and b is a symmetry once its breakers are dead; fills `pair`.
+  auto analyse = [&](std::uint32_t a, std::uint32_t b, Pair& pair) -> bool {
+    if (work > max_work) return false;
     for (std::uint32_t i = 0; i < num_objects; ++i) renaming[i] = i;
     std::swap(renaming[a], renaming[b]);
     auto image = [&](task::FactId f) -> std::uint32_t {
@@ -182,7 +177,6 @@ ObjectSymmetry::ObjectSymmetry(const CompiledTask& task) : task_(task) {
       const auto it = fact_index.find(key);
       return it == fact_index.end() ? missing : it->second;
     };
-    Pair pair;
     pair.a = a;
     pair.b = b;
     // The goal onto itself (first: it rules out most pairs of tasks whose goal names its objects).
@@ -192,7 +186,7 @@ ObjectSymmetry::ObjectSymmetry(const CompiledTask& task) : task_(task) {
       if (f == missing || !std::binary_search(goal.begin(), goal.end(), task::Literal{f, l.positive}, literal_less))
         ok = false;
     }
-    if (!ok) continue;
+    if (!ok) return false;
     // Variables onto variables, values onto values.
     std::vector<std::uint32_t> vars = object_vars[a];
     vars.insert(vars.end(), object_vars[b].begin(), object_vars[b].end());
@@ -228,7 +222,7 @@ ObjectSymmetry::ObjectSymmetry(const CompiledTask& task) : task_(task) {
       pair.moves.push_back({v, to, static_cast<std::uint32_t>(value_tables_.size())});
       value_tables_.insert(value_tables_.end(), table.begin(), table.end());
     }
-    if (!ok || pair.moves.empty()) continue;
+    if (!ok || pair.moves.empty()) return false;
     std::stable_sort(pair.moves.begin(), pair.moves.end(), [&](const Move& x, const Move& y) {
       return task.layout.word_of(x.to_var) < task.layout.word_of(y.to_var);
     });
@@ -314,11 +308,15 @@ ObjectSymmetry::ObjectSymmetry(const CompiledTask& task) : task_(task) {
       }
       pair.breakers.push_back(op);
     }
-    if (!ok) continue;
+    if (!ok) return false;
     group_breakers(pair);
-    pairs_.push_back(std::move(pair));
+    return true;
+  };
+  find_pairs_and_cliques(groups, object_vars, analyse);
+  if (work > max_work) {  // an incomplete analysis is not used
+    pairs_.clear();
+    cliques_.clear();
   }
-  if (work > max_work) pairs_.clear();  // an incomplete analysis is not used
   op_objects_begin_.push_back(0);
   for (std::uint32_t op = 0; op < num_ops; ++op) {
     for (const std::string& argument : t.op(op).arguments) op_objects_.push_back(object_id(argument));
@@ -335,12 +333,179 @@ ObjectSymmetry::ObjectSymmetry(const CompiledTask& task) : task_(task) {
         add(pairs_of_var_[v]);
         add(pairs_moving_var_[v]);
       }
-    for (const std::uint32_t op : pairs_[p].breakers)
-      for (const Condition& c : task.span(task.operators[op].precondition))
-        if (c.equal && !reachable_[c.var].empty()) add(pairs_of_var_[c.var]);
+    // A guard's variable, not every precondition of every breaker: in childsnack each sandwich's variable is
+    // a precondition of the breakers of all bread and content pairs, and every step would try them all.
+    for (const Guard& guard : pairs_[p].guards) add(pairs_of_var_[guard.var]);
   }
+  clique_of_var_.assign(num_vars, missing);
+  for (std::uint32_t c = 0; c < cliques_.size(); ++c)
+    for (const std::uint32_t v : cliques_[c].vars) clique_of_var_[v] = c;
   vars_of_word_.resize(task.layout.words());
   for (std::uint32_t v = 0; v < num_vars; ++v) vars_of_word_[task.layout.word_of(v)].push_back(v);
+}
+
+bool ObjectSymmetry::plain_exchange(const Pair& pair, const std::vector<std::vector<std::uint32_t>>& object_vars,
+                                    std::vector<std::uint32_t>& a_vars, std::vector<std::uint32_t>& b_vars) const {
+  auto owns = [&](std::uint32_t object, std::uint32_t var) {
+    return std::binary_search(object_vars[object].begin(), object_vars[object].end(), var);
+  };
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> forward, backward;  // (variable of a, variable of b)
+  for (const Move& m : pair.moves) {
+    const std::uint32_t size = task_.domain_size[m.from_var];
+    if (task_.domain_size[m.to_var] != size) return false;
+    for (std::uint32_t x = 0; x < size; ++x)
+      if (value_tables_[m.table + x] != x) return false;
+    const bool from_a = owns(pair.a, m.from_var) && !owns(pair.b, m.from_var);
+    const bool to_a = owns(pair.a, m.to_var) && !owns(pair.b, m.to_var);
+    const bool from_b = owns(pair.b, m.from_var) && !owns(pair.a, m.from_var);
+    const bool to_b = owns(pair.b, m.to_var) && !owns(pair.a, m.to_var);
+    if (from_a && to_b)
+      forward.emplace_back(m.from_var, m.to_var);
+    else if (from_b && to_a)
+      backward.emplace_back(m.to_var, m.from_var);
+    else
+      return false;
+  }
+  std::sort(forward.begin(), forward.end());
+  std::sort(backward.begin(), backward.end());
+  if (forward != backward) return false;
+  a_vars.clear();
+  b_vars.clear();
+  for (const auto& [va, vb] : forward) {
+    a_vars.push_back(va);
+    b_vars.push_back(vb);
+  }
+  return true;
+}
+
+void ObjectSymmetry::find_pairs_and_cliques(const std::map<std::set<std::string>, std::vector<std::uint32_t>>& groups,
+                                            const std::vector<std::vector<std::uint32_t>>& object_vars,
+                                            const std::function<bool(std::uint32_t, std::uint32_t, Pair&)>& analyse) {
+  std::size_t analysed = 0;
+  std::vector<std::uint32_t> root_vars, a_vars, b_vars;
+  for (const auto& [roles, members] : groups) {
+    // What the clique search found about pairs it did not take, for the pairs across cliques.
+    std::map<std::pair<std::uint32_t, std::uint32_t>, Pair> valid_pairs;
+    std::set<std::pair<std::uint32_t, std::uint32_t>> refused;
+    // Cliques first: each from the first object left, with every object whose swap with it is clean.
+    std::vector<std::vector<std::uint32_t>> blocks;
+    std::vector<std::uint32_t> left = members;
+    while (!left.empty() && analysed < max_pairs) {
+      const std::uint32_t root = left.front();
+      Clique clique;
+      clique.objects.push_back(root);
+      std::vector<std::uint32_t> rest;
+      for (std::size_t i = 1; i < left.size(); ++i) {
+        Pair pair;
+        const std::size_t tables = value_tables_.size();
+        ++analysed;
+        const bool valid = analyse(root, left[i], pair);
+        const bool clean = valid && pair.breakers.empty() && plain_exchange(pair, object_vars, a_vars, b_vars) &&
+                           (clique.objects.size() == 1 || a_vars == root_vars);
+        if (!clean) {
+          rest.push_back(left[i]);
+          if (valid) {
+            valid_pairs.emplace(std::pair{root, left[i]}, std::move(pair));
+          } else {
+            value_tables_.resize(tables);
+            refused.emplace(root, left[i]);
+          }
+          continue;
+        }
+        value_tables_.resize(tables);  // a clique's swaps need no tables
+        if (clique.objects.size() == 1) {
+          root_vars = a_vars;
+          clique.width = static_cast<std::uint32_t>(a_vars.size());
+          clique.vars = a_vars;
+        }
+        clique.objects.push_back(left[i]);
+        clique.vars.insert(clique.vars.end(), b_vars.begin(), b_vars.end());
+      }
+      blocks.push_back(clique.objects);
+      if (clique.objects.size() > 1) cliques_.push_back(std::move(clique));
+      left.swap(rest);
+    }
+    // Then the pairs across cliques (in childsnack, a gluten-free bread and another: a symmetry once the
+    // gluten-free one is used).
+    for (std::size_t x = 0; x < blocks.size(); ++x)
+      for (std::size_t y = x + 1; y < blocks.size(); ++y)
+        for (const std::uint32_t a : blocks[x])
+          for (const std::uint32_t b : blocks[y]) {
+            const std::pair key{std::min(a, b), std::max(a, b)};
+            if (const auto known = valid_pairs.find(key); known != valid_pairs.end()) {
+              pairs_.push_back(std::move(known->second));
+              continue;
+            }
+            if (refused.count(key) != 0) continue;
+            if (analysed >= max_pairs) return;
+            ++analysed;
+            Pair pair;
+            const std::size_t tables = value_tables_.size();
+            if (analyse(key.first, key.second, pair))
+              pairs_.push_back(std::move(pair));
+            else
+              value_tables_.resize(tables);
+          }
+  }
+}
+
+namespace {
+
+bool row_less(const std::vector<std::uint32_t>& keys, std::uint32_t width, std::uint32_t i, std::uint32_t j) {
+  const auto x = keys.begin() + static_cast<std::ptrdiff_t>(i * width);
+  const auto y = keys.begin() + static_cast<std::ptrdiff_t>(j * width);
+  return std::lexicographical_compare(x, x + width, y, y + width);
+}
+
+}  // namespace
+
+bool ObjectSymmetry::sort_rows(const Word* state, std::uint32_t c, Workspace& workspace) const {
+  const Clique& clique = cliques_[c];
+  const auto n = static_cast<std::uint32_t>(clique.objects.size());
+  std::vector<std::uint32_t>& keys = workspace.keys;
+  keys.resize(clique.vars.size());
+  for (std::size_t k = 0; k < clique.vars.size(); ++k) keys[k] = task_.layout.get(state, clique.vars[k]);
+  bool sorted = true;
+  for (std::uint32_t i = 1; i < n && sorted; ++i) sorted = !row_less(keys, clique.width, i, i - 1);
+  if (sorted) return false;
+  std::vector<std::uint32_t>& order = workspace.order;
+  order.resize(n);
+  for (std::uint32_t i = 0; i < n; ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::uint32_t i, std::uint32_t j) { return row_less(keys, clique.width, i, j); });
+  return true;
+}
+
+template <class Moved>
+void ObjectSymmetry::sort_clique(Word* state, std::uint32_t c, Workspace& workspace, std::vector<Swap>* swaps,
+                                 Moved&& moved) const {
+  if (!sort_rows(state, c, workspace)) return;
+  const Clique& clique = cliques_[c];
+  const auto n = static_cast<std::uint32_t>(clique.objects.size());
+  // Position i gets row order[i]; each swap puts one row in place (at most n - 1 swaps).
+  std::vector<std::uint32_t>& at = workspace.at_position;
+  std::vector<std::uint32_t>& where = workspace.position_of;
+  at.resize(n);
+  where.resize(n);
+  for (std::uint32_t i = 0; i < n; ++i) at[i] = where[i] = i;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const std::uint32_t row = workspace.order[i], p = where[row];
+    if (p == i) continue;
+    for (std::uint32_t k = 0; k < clique.width; ++k) {
+      const std::uint32_t vi = clique.vars[i * clique.width + k], vp = clique.vars[p * clique.width + k];
+      const std::uint32_t xi = task_.layout.get(state, vi), xp = task_.layout.get(state, vp);
+      task_.layout.set(state, vi, xp);
+      task_.layout.set(state, vp, xi);
+      moved(vi);
+      moved(vp);
+    }
+    if (swaps != nullptr) swaps->emplace_back(clique.objects[i], clique.objects[p]);
+    const std::uint32_t displaced = at[i];
+    at[i] = row;
+    at[p] = displaced;
+    where[row] = i;
+    where[displaced] = p;
+  }
 }
 
 void ObjectSymmetry::group_breakers(Pair& pair) const {
@@ -413,9 +578,9 @@ bool ObjectSymmetry::breakers_dead(const Word* state, const Pair& pair, OpDead&&
   return true;
 }
 
-void ObjectSymmetry::canonicalise(Word* state, Workspace& workspace, std::vector<std::uint32_t>* swaps,
+void ObjectSymmetry::canonicalise(Word* state, Workspace& workspace, std::vector<Swap>* swaps,
                                   const Word* parent) const {
-  if (pairs_.empty()) return;
+  if (empty()) return;
   const std::uint32_t words = task_.layout.words();
   std::vector<Word>& image = workspace.image;
   image.resize(words);
@@ -423,10 +588,13 @@ void ObjectSymmetry::canonicalise(Word* state, Workspace& workspace, std::vector
   workspace.dead.resize(task_.operators.size(), 0);
   workspace.alive_hint.resize(pairs_.size(), 0);
   // Whether an operator is dead in `state`, computed once per state (a new call number after every swap).
-  if (++workspace.call == 0) {
-    std::fill(workspace.stamp.begin(), workspace.stamp.end(), 0);
-    workspace.call = 1;
-  }
+  auto next_call = [&] {
+    if (++workspace.call == 0) {
+      std::fill(workspace.stamp.begin(), workspace.stamp.end(), 0);
+      workspace.call = 1;
+    }
+  };
+  next_call();
   auto dead_here = [&](std::uint32_t op) {
     if (workspace.stamp[op] != workspace.call) {
       workspace.stamp[op] = workspace.call;
@@ -434,30 +602,56 @@ void ObjectSymmetry::canonicalise(Word* state, Workspace& workspace, std::vector
     }
     return workspace.dead[op] != 0;
   };
-  // Each accepted swap makes the state lexicographically smaller, so this ends; the cap bounds the cost. A
-  // pair's swap depends only on its variables (pairs_of_var_), so a round tries the pairs of the variables
-  // changed since they were last tried: every pair at first, or from a canonical parent those of the
-  // variables the step changed; then those of the variables each swap wrote.
+  // Cliques are sorted, and pairs swapped while that makes the packed state smaller; the cap on rounds bounds
+  // the cost. Only what the variables changed since last time can affect is tried again: every clique and pair
+  // at first, or from a canonical parent those of the variables the step changed; then those of the
+  // variables each swap wrote. pair_stamp[q] is the round whose queue q is in.
   std::vector<std::uint32_t>& queue = workspace.queue;
   std::vector<std::uint32_t>& next_queue = workspace.next_queue;
-  constexpr std::uint32_t max_rounds = 64, first_queue = max_rounds + 1;  // pair_stamp marks: the queue it is in
+  std::vector<std::uint8_t>& dirty = workspace.clique_dirty;
+  constexpr std::uint32_t max_rounds = 64;
   workspace.pair_stamp.assign(pairs_.size(), 0);
+  dirty.assign(cliques_.size(), parent == nullptr ? 1 : 0);
+  auto enqueue = [&](std::uint32_t var, std::uint32_t round, std::vector<std::uint32_t>& into,
+                     const std::vector<std::vector<std::uint32_t>>& pairs_by_var) {
+    for (const std::uint32_t q : pairs_by_var[var])
+      if (workspace.pair_stamp[q] != round) {
+        workspace.pair_stamp[q] = round;
+        into.push_back(q);
+      }
+    if (clique_of_var_[var] != missing) dirty[clique_of_var_[var]] = 1;
+  };
   queue.clear();
   if (parent == nullptr) {
     for (std::uint32_t p = 0; p < pairs_.size(); ++p) queue.push_back(p);
   } else {
     for (std::uint32_t w = 0; w < words; ++w) {
       if (state[w] == parent[w]) continue;
-      for (const std::uint32_t v : vars_of_word_[w]) {
-        if (task_.layout.get(state, v) == task_.layout.get(parent, v)) continue;
-        for (const std::uint32_t q : pairs_of_var_[v])
-          if (workspace.pair_stamp[q] != first_queue) {
-            workspace.pair_stamp[q] = first_queue;
-            queue.push_back(q);
-          }
-      }
+      for (const std::uint32_t v : vars_of_word_[w])
+        if (task_.layout.get(state, v) != task_.layout.get(parent, v)) enqueue(v, 1, queue, pairs_of_var_);
     }
   }
+  // Sorting a clique and swapping a pair that moves its variables (childsnack's trays, whose swap renames the
+  // trays in the sandwiches' values) can undo each other, so the cliques are sorted before the pairs and once
+  // after: equivalent states that differ by a permutation within cliques still end the same.
+  auto sort_dirty_cliques = [&](bool queue_pairs) {
+    for (std::uint32_t c = 0; c < cliques_.size(); ++c) {
+      if (dirty[c] == 0) continue;
+      dirty[c] = 0;
+      bool swapped = false;
+      sort_clique(state, c, workspace, swaps, [&](std::uint32_t var) {
+        swapped = true;
+        if (!queue_pairs) return;
+        for (const std::uint32_t q : pairs_moving_var_[var])
+          if (workspace.pair_stamp[q] != 1) {
+            workspace.pair_stamp[q] = 1;
+            queue.push_back(q);
+          }
+      });
+      if (swapped) next_call();
+    }
+  };
+  sort_dirty_cliques(true);
   for (std::uint32_t round = 1; round <= max_rounds && !queue.empty(); ++round) {
     next_queue.clear();
     for (const std::uint32_t p : queue) {
@@ -471,30 +665,40 @@ void ObjectSymmetry::canonicalise(Word* state, Workspace& workspace, std::vector
               image.data(), pair, [&](std::uint32_t op) { return dead(image.data(), op); }, workspace.alive_hint[p]))
         continue;
       std::copy(image.begin(), image.end(), state);
-      if (swaps != nullptr) swaps->push_back(p);
-      if (++workspace.call == 0) {
-        std::fill(workspace.stamp.begin(), workspace.stamp.end(), 0);
-        workspace.call = 1;
-      }
-      for (const Move& m : pair.moves)
-        for (const std::uint32_t q : pairs_moving_var_[m.to_var])
-          if (workspace.pair_stamp[q] != round) {
-            workspace.pair_stamp[q] = round;
-            next_queue.push_back(q);
-          }
+      if (swaps != nullptr) swaps->emplace_back(pair.a, pair.b);
+      next_call();
+      for (const Move& m : pair.moves) enqueue(m.to_var, round + 1, next_queue, pairs_moving_var_);
     }
     queue.swap(next_queue);
   }
+  sort_dirty_cliques(false);
 }
 
 void ObjectSymmetry::drop_symmetric_operators(const Word* state, std::vector<std::uint32_t>& ops,
                                               Workspace& workspace) const {
-  if (pairs_.empty() || ops.size() < 2) return;
+  if (empty() || ops.size() < 2) return;
   // The pairs whose swap maps `state` onto itself (with their breakers dead: a symmetry of all that can follow).
   std::vector<std::vector<std::uint32_t>>& twins = workspace.smaller_twins;
   twins.resize(objects_.size());
   for (const std::uint32_t o : workspace.objects_with_twins) twins[o].clear();
   workspace.objects_with_twins.clear();
+  auto add_twins = [&](std::uint32_t low, std::uint32_t high) {
+    if (twins[high].empty()) workspace.objects_with_twins.push_back(high);
+    twins[high].push_back(low);
+  };
+  // In a clique, the objects with equal rows: each is the twin of the previous one with its row.
+  for (std::uint32_t c = 0; c < cliques_.size(); ++c) {
+    const Clique& clique = cliques_[c];
+    const auto n = static_cast<std::uint32_t>(clique.objects.size());
+    if (!sort_rows(state, c, workspace)) {
+      workspace.order.resize(n);
+      for (std::uint32_t i = 0; i < n; ++i) workspace.order[i] = i;
+    }
+    for (std::uint32_t i = 1; i < n; ++i) {
+      const std::uint32_t x = workspace.order[i - 1], y = workspace.order[i];
+      if (!row_less(workspace.keys, clique.width, x, y)) add_twins(clique.objects[x], clique.objects[y]);
+    }
+  }
   std::vector<Word>& image = workspace.image;
   image.resize(task_.layout.words());
   workspace.alive_hint.resize(pairs_.size(), 0);
@@ -504,9 +708,7 @@ void ObjectSymmetry::drop_symmetric_operators(const Word* state, std::vector<std
         !breakers_dead(
             state, pair, [&](std::uint32_t op) { return dead(state, op); }, workspace.alive_hint[p]))
       continue;
-    const std::uint32_t low = std::min(pair.a, pair.b), high = std::max(pair.a, pair.b);
-    if (twins[high].empty()) workspace.objects_with_twins.push_back(high);
-    twins[high].push_back(low);
+    add_twins(std::min(pair.a, pair.b), std::max(pair.a, pair.b));
   }
   if (workspace.objects_with_twins.empty()) return;
   // An operator naming `high` but not its twin `low` has the image naming `low` instead, applicable too. Each such
@@ -532,7 +734,8 @@ std::vector<std::uint32_t> ObjectSymmetry::original_plan(const std::vector<const
   const std::uint32_t words = task_.layout.words();
   std::vector<Word> next(words);
   Workspace workspace;
-  std::vector<std::uint32_t> plan, swaps;
+  std::vector<std::uint32_t> plan;
+  std::vector<Swap> swaps;
   for (std::size_t k = 0; k < ops.size(); ++k) {
     const auto it = operator_index_.find(operator_key(ops[k], from_canonical));
     if (it == operator_index_.end()) throw std::logic_error("object symmetry: an operator has no original");
@@ -543,7 +746,7 @@ std::vector<std::uint32_t> ObjectSymmetry::original_plan(const std::vector<const
     canonicalise(next.data(), workspace, &swaps, k == 0 ? nullptr : states[k]);
     if (k + 1 < states.size() && !std::equal(next.begin(), next.end(), states[k + 1]))
       throw std::logic_error("object symmetry: a stored state is not the canonical successor");
-    for (std::uint32_t p : swaps) std::swap(from_canonical[pairs_[p].a], from_canonical[pairs_[p].b]);
+    for (const auto& [a, b] : swaps) std::swap(from_canonical[a], from_canonical[b]);
   }
   // Replay in the original space: the mapped plan must reach the goal.
   std::vector<Word> state(words), successor(words);

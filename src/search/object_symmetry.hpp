@@ -13,8 +13,12 @@
 // state maps onto each other (making a sandwich from one of 13 identical bread portions is one operator, not 13).
 
 #include <cstdint>
+#include <functional>
+#include <map>
+#include <set>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "search/compiled_task.hpp"
@@ -27,8 +31,11 @@ class ObjectSymmetry {
   /// Finds the candidate pairs of `task`. Tasks with axioms get none; so do tasks too large for the analysis.
   explicit ObjectSymmetry(const CompiledTask& task);
 
-  [[nodiscard]] bool empty() const { return pairs_.empty(); }
+  [[nodiscard]] bool empty() const { return pairs_.empty() && cliques_.empty(); }
+  /// Pairs whose swap is checked on its own (a symmetry once some operators can no longer apply).
   [[nodiscard]] std::size_t num_pairs() const { return pairs_.size(); }
+  /// Sets of objects every two of which can be swapped in every state; states hold them sorted.
+  [[nodiscard]] std::size_t num_cliques() const { return cliques_.size(); }
 
   /// The caller's buffers, so that searches on several threads can share this object.
   struct Workspace {
@@ -40,12 +47,16 @@ class ObjectSymmetry {
     std::vector<std::uint32_t> queue, next_queue;
     std::vector<std::vector<std::uint32_t>> smaller_twins;  // per object: the smaller objects a fixing swap maps to it
     std::vector<std::uint32_t> objects_with_twins;
+    std::vector<std::uint32_t> keys, order, at_position, position_of;  // sorting one clique's rows
+    std::vector<std::uint8_t> clique_dirty;
     std::uint32_t call = 0;
   };
+  /// A swap of two objects' roles, as canonicalise() applied it.
+  using Swap = std::pair<std::uint32_t, std::uint32_t>;
   /// Replaces `state` by a smaller equivalent state, appending the pairs swapped (in order) to `swaps` when
   /// given. `parent`, when given, is the canonical form of the state that `state` was reached from: then the
   /// pairs whose variables do not differ from it are not tried first (they were tried on it).
-  void canonicalise(Word* state, Workspace& workspace, std::vector<std::uint32_t>* swaps = nullptr,
+  void canonicalise(Word* state, Workspace& workspace, std::vector<Swap>* swaps = nullptr,
                     const Word* parent = nullptr) const;
 
   /// Removes from `ops` (operators applicable in `state`) those that a swap fixing `state` maps onto an
@@ -78,6 +89,15 @@ class ObjectSymmetry {
     std::vector<std::uint32_t> breakers;  // operators without a matching image, grouped by guard
     std::vector<Guard> guards;            // cover every breaker
   };
+  // Objects any two of which a swap exchanges the own variables of, value for value, in every state (no
+  // breakers): a state is canonical when their rows of values are in increasing order. Row i, the variables of
+  // objects[i], is vars[i * width, (i + 1) * width), aligned so that the swap of objects i and j exchanges
+  // vars[i * width + k] and vars[j * width + k].
+  struct Clique {
+    std::vector<std::uint32_t> objects;  // increasing ids
+    std::uint32_t width = 0;
+    std::vector<std::uint32_t> vars;
+  };
   // How the pair's swap of `state` compares with it: < 0 smaller, 0 the same, > 0 larger (the words compared are
   // written to `image`).
   [[nodiscard]] int compare_image(const Word* state, const Pair& pair, std::vector<Word>& image) const;
@@ -88,14 +108,32 @@ class ObjectSymmetry {
   template <class OpDead>
   [[nodiscard]] bool breakers_dead(const Word* state, const Pair& pair, OpDead&& op_dead, std::uint32_t& hint) const;
   void group_breakers(Pair& pair) const;
+  // Splits each group of candidate objects into cliques (a star of clean swaps from one member: a composition of
+  // task symmetries is one) and keeps the pairs across cliques whose swap `analyse` accepts.
+  void find_pairs_and_cliques(const std::map<std::set<std::string>, std::vector<std::uint32_t>>& groups,
+                              const std::vector<std::vector<std::uint32_t>>& object_vars,
+                              const std::function<bool(std::uint32_t, std::uint32_t, Pair&)>& analyse);
+  // Whether the swap of a and b only exchanges variables of a with variables of b, value for value; then
+  // a_vars (increasing) and b_vars are the variables it exchanges, aligned.
+  [[nodiscard]] bool plain_exchange(const Pair& pair, const std::vector<std::vector<std::uint32_t>>& object_vars,
+                                    std::vector<std::uint32_t>& a_vars, std::vector<std::uint32_t>& b_vars) const;
+  // Puts the rows of clique c in increasing order by swaps (appended to `swaps`); `moved` is called with each
+  // variable a swap writes.
+  template <class Moved>
+  void sort_clique(Word* state, std::uint32_t c, Workspace& workspace, std::vector<Swap>* swaps, Moved&& moved) const;
+  // Fills workspace.keys with clique c's rows of values and workspace.order with the rows sorted (stable); false
+  // (and order untouched) when they are in order already.
+  bool sort_rows(const Word* state, std::uint32_t c, Workspace& workspace) const;
   [[nodiscard]] std::uint32_t object_id(const std::string& name) const;
   [[nodiscard]] std::string operator_key(std::uint32_t op, const std::vector<std::uint32_t>& renaming) const;
 
   const CompiledTask& task_;
   std::vector<Pair> pairs_;
+  std::vector<Clique> cliques_;
+  std::vector<std::uint32_t> clique_of_var_;  // per variable: the clique whose row holds it, or none
   std::vector<std::uint32_t> value_tables_;
-  // Per variable: the pairs whose swap it decides (their moves read or write it, or a breaker's precondition
-  // that can become unreachable is on it).
+  // Per variable: the pairs whose swap it decides (their moves read or write it, or it is the variable of one
+  // of their guards).
   std::vector<std::vector<std::uint32_t>> pairs_of_var_;
   std::vector<std::vector<std::uint32_t>> pairs_moving_var_;  // per variable: the pairs whose moves read or write it
   std::vector<std::vector<std::uint32_t>> vars_of_word_;

@@ -148,5 +148,82 @@ TEST(ObjectSymmetry, OperatorsWithSwappedSuccessorsAreDroppedOnce) {
   EXPECT_EQ(canonical_successors(kept), canonical_successors(ops));
 }
 
+// Cups that only differ by name: they form a clique (every two swap in every state), kept sorted. The trays'
+// swap renames the tray in the cups' values, so it stays a pair checked on its own.
+const char* const cups_domain = R"(
+(define (domain cups)
+  (:requirements :strips :typing)
+  (:types cup tray room)
+  (:constants kitchen - room)
+  (:predicates (in-kitchen ?c - cup) (ontray ?c - cup ?t - tray) (at ?t - tray ?r - room) (served ?r - room))
+  (:action load
+    :parameters (?c - cup ?t - tray)
+    :precondition (and (in-kitchen ?c) (at ?t kitchen))
+    :effect (and (not (in-kitchen ?c)) (ontray ?c ?t)))
+  (:action move
+    :parameters (?t - tray ?from ?to - room)
+    :precondition (at ?t ?from)
+    :effect (and (not (at ?t ?from)) (at ?t ?to)))
+  (:action serve
+    :parameters (?c - cup ?t - tray ?r - room)
+    :precondition (and (ontray ?c ?t) (at ?t ?r))
+    :effect (and (not (ontray ?c ?t)) (served ?r))))
+)";
+const char* const cups_problem = R"(
+(define (problem p) (:domain cups)
+  (:objects c1 c2 c3 c4 c5 - cup t1 t2 - tray r1 r2 r3 - room)
+  (:init (in-kitchen c1) (in-kitchen c2) (in-kitchen c3) (in-kitchen c4) (in-kitchen c5)
+         (at t1 kitchen) (at t2 kitchen))
+  (:goal (and (served r1) (served r2) (served r3))))
+)";
+
+TEST(ObjectSymmetry, StatesThatDifferByAPermutationOfACliqueAreStoredOnce) {
+  const testing::LoadedTask loaded = testing::load_task_strings(cups_domain, cups_problem);
+  const detail::CompiledTask compiled(loaded.task);
+  const detail::ObjectSymmetry symmetry(compiled);
+  EXPECT_EQ(symmetry.num_cliques(), 1U);  // the cups
+  EXPECT_EQ(symmetry.num_pairs(), 4U);    // the trays, and the rooms (the goal serves all three)
+  detail::Transition transition(compiled);
+  std::vector<detail::Word> initial(compiled.layout.words());
+  transition.initial_state(initial.data());
+  auto op_named = [&](const std::string& name, const std::vector<std::string>& arguments) {
+    for (task::OperatorId op = 0; op < loaded.task.num_operators(); ++op) {
+      const task::OperatorView view = loaded.task.op(op);
+      if (view.name == name &&
+          std::equal(arguments.begin(), arguments.end(), view.arguments.begin(), view.arguments.end()))
+        return op;
+    }
+    ADD_FAILURE() << "no operator " << name;
+    return task::OperatorId{0};
+  };
+  // Load two cups onto the trays: whichever cups and trays, the canonical state is the same.
+  detail::ObjectSymmetry::Workspace workspace;
+  auto canonical_after = [&](const std::vector<std::vector<std::string>>& loads) {
+    std::vector<detail::Word> state = initial, next(initial.size());
+    for (const std::vector<std::string>& load : loads) {
+      transition.apply(state.data(), op_named("load", load), next.data());
+      state.swap(next);
+    }
+    symmetry.canonicalise(state.data(), workspace);
+    return state;
+  };
+  const std::vector<detail::Word> reference = canonical_after({{"c1", "t1"}, {"c2", "t2"}});
+  EXPECT_EQ(canonical_after({{"c5", "t1"}, {"c3", "t2"}}), reference);
+  EXPECT_EQ(canonical_after({{"c4", "t2"}, {"c2", "t1"}}), reference);
+  EXPECT_NE(canonical_after({{"c4", "t1"}, {"c2", "t1"}}), reference);  // both on one tray: another state
+
+  const SearchResult plain = run(loaded.task, "bfs", false);
+  const SearchResult reduced = run(loaded.task, "bfs", true);
+  ASSERT_EQ(plain.status, Status::solved) << plain.message;
+  ASSERT_EQ(reduced.status, Status::solved) << reduced.message;
+  EXPECT_EQ(reduced.plan.size(), plain.plan.size());
+  EXPECT_LT(reduced.statistics.states * 4, plain.statistics.states)
+      << reduced.statistics.states << " vs " << plain.statistics.states;
+  for (const SearchResult& result : {reduced, run(loaded.task, "bfws", true)}) {
+    const plan::ValidationResult check = testing::validate_plan(loaded, result.plan);
+    EXPECT_TRUE(check.valid) << check.failed_condition;
+  }
+}
+
 }  // namespace
 }  // namespace artiplan::search
