@@ -5,7 +5,12 @@
 namespace artiplan::search::heuristics {
 
 RelaxedExploration::RelaxedExploration(const RelaxedTask& task, Heuristic::Interrupt* interrupt)
-    : task_(task), interrupt_(interrupt), props_(task.num_props()), rules_(task.num_rules()) {}
+    : task_(task),
+      interrupt_(interrupt),
+      props_(task.num_props()),
+      remaining_(task.num_rules()),
+      value_(task.num_rules()),
+      pcf_(task.num_rules()) {}
 
 std::int64_t RelaxedExploration::run(std::span<const PropId> holding, std::span<const std::int64_t> operator_costs,
                                      Combine combine, bool stop_at_goal) {
@@ -18,7 +23,8 @@ std::int64_t RelaxedExploration::explore(std::span<const PropId> holding, std::s
                                          bool stop_at_goal) {
   std::fill(props_.begin(), props_.end(), PropState{unreached, no_id});
   const std::span<const std::uint32_t> counts = task_.precondition_counts();
-  for (std::size_t r = 0; r < rules_.size(); ++r) rules_[r] = RuleState{counts[r], no_id, 0};
+  std::copy(counts.begin(), counts.end(), remaining_.begin());
+  if constexpr (combine == Combine::sum) std::fill(value_.begin(), value_.end(), 0);
   queue_.clear();
   for (PropId p : holding) {
     if (props_[p].cost == 0) continue;
@@ -33,15 +39,13 @@ std::int64_t RelaxedExploration::explore(std::span<const PropId> holding, std::s
     if (p == goal && stop_at_goal) break;
     if (interrupt_ != nullptr && interrupt_->poll()) return unreached;
     for (RuleId r : task_.consumers(p)) {
-      RuleState& rule = rules_[r];
-      if constexpr (combine == Combine::sum)
-        rule.value += cost;
-      else
-        rule.value = cost;  // settled in non-decreasing order: the latest precondition is the most expensive
-      if (--rule.remaining != 0) continue;
-      rule.pcf = p;
+      if constexpr (combine == Combine::sum) value_[r] += cost;
+      if (--remaining_[r] != 0) continue;
+      // Settled in non-decreasing order: for hmax the latest precondition is the most expensive.
+      if constexpr (combine == Combine::max) value_[r] = cost;
+      pcf_[r] = p;
       const std::uint32_t payer = task_.cost_operator(r);
-      const std::int64_t reached = rule.value + (payer == no_id ? 0 : operator_costs[payer]);
+      const std::int64_t reached = value_[r] + (payer == no_id ? 0 : operator_costs[payer]);
       for (PropId q : task_.effects(r)) {
         PropState& target = props_[q];
         if (reached < target.cost) {

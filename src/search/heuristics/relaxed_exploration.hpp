@@ -35,13 +35,13 @@ class RelaxedExploration {
   /// The rule that reached p at its cost; no_id for a proposition that held in the state (or was not reached).
   [[nodiscard]] RuleId supporter(PropId p) const { return props_[p].supporter; }
   /// Whether every precondition of rule r was reached during the last run.
-  [[nodiscard]] bool fired(RuleId r) const { return rules_[r].remaining == 0; }
+  [[nodiscard]] bool fired(RuleId r) const { return remaining_[r] == 0; }
   /// The cost at which r reaches its effects (valid when fired(r)).
   [[nodiscard]] std::int64_t reach_cost(RuleId r, std::span<const std::int64_t> operator_costs) const {
-    return rules_[r].value + rule_cost(r, operator_costs);
+    return value_[r] + rule_cost(r, operator_costs);
   }
   /// With Combine::max, a precondition of r of maximal cost (valid when fired(r)).
-  [[nodiscard]] PropId pcf(RuleId r) const { return rules_[r].pcf; }
+  [[nodiscard]] PropId pcf(RuleId r) const { return pcf_[r]; }
   /// The rule's cost under the costs of the last run.
   [[nodiscard]] std::int64_t rule_cost(RuleId r, std::span<const std::int64_t> operator_costs) const {
     const std::uint32_t payer = task_.cost_operator(r);
@@ -57,16 +57,17 @@ class RelaxedExploration {
     std::int64_t cost;
     RuleId supporter;
   };
-  struct RuleState {
-    std::uint32_t remaining;
-    PropId pcf;
-    std::int64_t value;
-  };
 
   const RelaxedTask& task_;
   Heuristic::Interrupt* interrupt_;
   std::vector<PropState> props_;
-  std::vector<RuleState> rules_;
+  // Per rule, in separate arrays: the consumer loop touches only `remaining` until a rule fires, and a dense
+  // array of it stays in cache on tasks of tens of thousands of rules (settlers). `value` is the sum of the
+  // preconditions' costs (hadd) or the last, most expensive one (hmax, set when the rule fires); `pcf` is set
+  // when the rule fires.
+  std::vector<std::uint32_t> remaining_;
+  std::vector<std::int64_t> value_;
+  std::vector<PropId> pcf_;
   RadixHeap queue_;
 };
 
