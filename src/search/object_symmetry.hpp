@@ -7,8 +7,10 @@
 // "breakers" of the pair: in cave diving the tank-preparation steps, whose static successor relation orders the
 // tanks) are allowed when they can never apply again from s: some precondition value is unreachable in its
 // variable's domain transition graph from the value in s. Then s and its swapped image have isomorphic futures,
-// and a search may keep one of them. canonicalise() swaps pairs while that makes the packed state smaller, so
-// states that differ only in which of such objects plays which role are usually stored once; and
+// and a search may keep one of them. Objects any two of which swap in every state, each swap exchanging their own
+// variables value for value, form a clique (childsnack's sandwiches): canonicalise() sorts a clique's rows of
+// values, and swaps the other pairs while that makes the packed state smaller. States that differ only in which
+// of such objects plays which role are so usually stored once; and
 // drop_symmetric_operators() keeps a search from generating the successors that a swap fixing the expanded
 // state maps onto each other (making a sandwich from one of 13 identical bread portions is one operator, not 13).
 

@@ -212,6 +212,27 @@ TEST(ObjectSymmetry, StatesThatDifferByAPermutationOfACliqueAreStoredOnce) {
   EXPECT_EQ(canonical_after({{"c4", "t2"}, {"c2", "t1"}}), reference);
   EXPECT_NE(canonical_after({{"c4", "t1"}, {"c2", "t1"}}), reference);  // both on one tray: another state
 
+  // In the initial state the cups are twins, the trays too, and so are the rooms: one load and one move are
+  // kept, and they lead to the same canonical successors as all of them.
+  const detail::SuccessorGenerator generator(compiled);
+  std::vector<std::uint32_t> ops, kept;
+  generator.applicable(initial.data(), ops);
+  EXPECT_EQ(ops.size(), 5U * 2U + 2U * 3U);  // load: cups x trays; move: trays x rooms
+  kept = ops;
+  symmetry.drop_symmetric_operators(initial.data(), kept, workspace);
+  EXPECT_EQ(kept.size(), 2U);
+  auto canonical_successors = [&](const std::vector<std::uint32_t>& list) {
+    std::set<std::vector<detail::Word>> out;
+    std::vector<detail::Word> next(initial.size());
+    for (std::uint32_t op : list) {
+      transition.apply(initial.data(), op, next.data());
+      symmetry.canonicalise(next.data(), workspace);
+      out.insert(next);
+    }
+    return out;
+  };
+  EXPECT_EQ(canonical_successors(kept), canonical_successors(ops));
+
   const SearchResult plain = run(loaded.task, "bfs", false);
   const SearchResult reduced = run(loaded.task, "bfs", true);
   ASSERT_EQ(plain.status, Status::solved) << plain.message;
