@@ -57,6 +57,22 @@ SearchResult run(const task::Task& task, const std::string& engine, bool symmetr
   return solve(task, options);
 }
 
+// The canonical forms of the successors of `state` through `ops`.
+std::set<std::vector<detail::Word>> canonical_successors(const detail::ObjectSymmetry& symmetry,
+                                                         detail::Transition& transition,
+                                                         const std::vector<detail::Word>& state,
+                                                         const std::vector<std::uint32_t>& ops) {
+  detail::ObjectSymmetry::Workspace workspace;
+  std::set<std::vector<detail::Word>> out;
+  std::vector<detail::Word> next(state.size());
+  for (std::uint32_t op : ops) {
+    transition.apply(state.data(), op, next.data());
+    symmetry.canonicalise(next.data(), workspace);
+    out.insert(next);
+  }
+  return out;
+}
+
 TEST(ObjectSymmetry, BreadthFirstKeepsOptimalLengthWithFewerStates) {
   const testing::LoadedTask loaded =
       testing::load_task_strings(domain, problem(4, "(stocked a) (stocked b) (stocked c)"));
@@ -136,16 +152,8 @@ TEST(ObjectSymmetry, OperatorsWithSwappedSuccessorsAreDroppedOnce) {
   std::sort(names.begin(), names.end());
   EXPECT_EQ(names, (std::vector<std::string>{"carry", "store", "unpack"}));
   // What is dropped leads to swaps of what is kept: the canonical successors coincide.
-  auto canonical_successors = [&](const std::vector<std::uint32_t>& list) {
-    std::set<std::vector<detail::Word>> out;
-    for (std::uint32_t op : list) {
-      transition.apply(state.data(), op, next.data());
-      symmetry.canonicalise(next.data(), workspace);
-      out.insert(next);
-    }
-    return out;
-  };
-  EXPECT_EQ(canonical_successors(kept), canonical_successors(ops));
+  EXPECT_EQ(canonical_successors(symmetry, transition, state, kept),
+            canonical_successors(symmetry, transition, state, ops));
 }
 
 // Cups that only differ by name: they form a clique (every two swap in every state), kept sorted. The trays'
@@ -221,17 +229,8 @@ TEST(ObjectSymmetry, StatesThatDifferByAPermutationOfACliqueAreStoredOnce) {
   kept = ops;
   symmetry.drop_symmetric_operators(initial.data(), kept, workspace);
   EXPECT_EQ(kept.size(), 2U);
-  auto canonical_successors = [&](const std::vector<std::uint32_t>& list) {
-    std::set<std::vector<detail::Word>> out;
-    std::vector<detail::Word> next(initial.size());
-    for (std::uint32_t op : list) {
-      transition.apply(initial.data(), op, next.data());
-      symmetry.canonicalise(next.data(), workspace);
-      out.insert(next);
-    }
-    return out;
-  };
-  EXPECT_EQ(canonical_successors(kept), canonical_successors(ops));
+  EXPECT_EQ(canonical_successors(symmetry, transition, initial, kept),
+            canonical_successors(symmetry, transition, initial, ops));
 
   const SearchResult plain = run(loaded.task, "bfs", false);
   const SearchResult reduced = run(loaded.task, "bfs", true);
