@@ -34,7 +34,6 @@ Outcome BreadthFirstSearch::run(const Word* start) {
   }
   std::vector<StateId> queue{root};  // FIFO over ids: a growing array with a read position
   std::size_t head = 0;
-  const std::size_t vars = task_.domain_size.size();
   while (head < queue.size()) {
     if (auto limit = guard_.check(
             [&] { return base_memory_bytes() + queue.capacity() * 4 + (novelty ? novelty->memory_bytes() : 0); })) {
@@ -50,11 +49,8 @@ Outcome BreadthFirstSearch::run(const Word* start) {
       if (next == no_state || !is_new) continue;
       set_node(next, state, op, g_[state] + op_cost(op));
       if (novelty) {
-        changed_.clear();
-        const Word* parent_words = registry_.get(state);
         const Word* child_words = registry_.get(next);
-        for (std::uint32_t v = 0; v < vars; ++v)
-          if (task_.layout.get(parent_words, v) != task_.layout.get(child_words, v)) changed_.push_back(v);
+        NoveltyTable::changed_variables(task_, registry_.get(state), child_words, changed_);
         ++stats_.evaluated;
         if (novelty->evaluate(0, child_words, &changed_) > width_) {
           ++novelty_pruned;

@@ -52,9 +52,13 @@ class WidthEvaluator final : public NodeEvaluator {
   [[nodiscard]] std::size_t memory_bytes() const override { return novelty_.memory_bytes(); }
 
  private:
+  // The novelty partition: unmet goals, and atoms of the initial state's relaxed plan that hold.
+  [[nodiscard]] std::uint64_t partition(const Word* state, std::int64_t& unmet, std::int64_t& relaxed) const;
+
   const CompiledTask& task_;
   NoveltyTable novelty_;
   std::vector<Assignment> relaxed_plan_atoms_;
+  std::vector<std::uint32_t> changed_;  // scratch: the variables a state changed from its parent
 };
 
 /// Goal agenda: key (stages left, novelty within the progress partition, #g of the goal). The first stage

@@ -25,6 +25,14 @@ NoveltyTable::Tables& NoveltyTable::tables(std::uint64_t partition) {
   return it->second;
 }
 
+void NoveltyTable::changed_variables(const CompiledTask& task, const Word* parent, const Word* state,
+                                     std::vector<std::uint32_t>& out) {
+  out.clear();
+  const auto vars = static_cast<std::uint32_t>(task.domain_size.size());
+  for (std::uint32_t v = 0; v < vars; ++v)
+    if (task.layout.get(parent, v) != task.layout.get(state, v)) out.push_back(v);
+}
+
 int NoveltyTable::evaluate(std::uint64_t partition, const Word* state, const std::vector<std::uint32_t>* changed) {
   Tables& t = tables(partition);
   const std::size_t num_vars = task_.domain_size.size();
@@ -44,7 +52,8 @@ int NoveltyTable::evaluate(std::uint64_t partition, const Word* state, const std
         if (w != v) new_pair = test_and_set(t.pairs, pair_index(atoms_[v], atoms_[w])) || new_pair;
   } else {
     for (std::uint32_t v = 1; v < num_vars; ++v)
-      for (std::uint32_t w = 0; w < v; ++w) new_pair = test_and_set(t.pairs, pair_index(atoms_[v], atoms_[w])) || new_pair;
+      for (std::uint32_t w = 0; w < v; ++w)
+        new_pair = test_and_set(t.pairs, pair_index(atoms_[v], atoms_[w])) || new_pair;
   }
   return new_atom ? 1 : (new_pair ? 2 : 3);
 }

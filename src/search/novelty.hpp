@@ -23,6 +23,10 @@ class NoveltyTable {
   int evaluate(std::uint64_t partition, const Word* state, const std::vector<std::uint32_t>* changed = nullptr);
   [[nodiscard]] std::size_t memory_bytes() const { return bytes_; }
 
+  /// The variables whose values differ between `parent` and `state`, for evaluate()'s `changed`.
+  static void changed_variables(const CompiledTask& task, const Word* parent, const Word* state,
+                                std::vector<std::uint32_t>& out);
+
  private:
   struct Tables {
     std::vector<std::uint64_t> atoms;
