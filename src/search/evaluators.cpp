@@ -27,25 +27,24 @@ bool AStarEvaluator::evaluate(const Word* state, const Word* /*parent*/, std::in
 WidthEvaluator::WidthEvaluator(const CompiledTask& task, int width, std::vector<Assignment> relaxed_plan_atoms)
     : task_(task), novelty_(task, width), relaxed_plan_atoms_(std::move(relaxed_plan_atoms)) {}
 
-std::uint64_t WidthEvaluator::partition(const Word* state, std::int64_t& unmet, std::int64_t& relaxed) const {
-  unmet = task_.unsatisfied_goals(state);
-  relaxed = 0;
+std::uint64_t WidthEvaluator::partition(const Word* state) const {
+  const auto unmet = static_cast<std::uint64_t>(task_.unsatisfied_goals(state));
+  std::uint64_t relaxed = 0;
   for (const Assignment& a : relaxed_plan_atoms_) relaxed += task_.layout.get(state, a.var) == a.value ? 1 : 0;
-  return (static_cast<std::uint64_t>(unmet) << 32) | static_cast<std::uint64_t>(relaxed);
+  return (unmet << 32) | relaxed;
 }
 
 bool WidthEvaluator::evaluate(const Word* state, const Word* parent, std::int64_t /*g*/, Key& key) {
-  std::int64_t unmet = 0, relaxed = 0;
-  const std::uint64_t here = partition(state, unmet, relaxed);
+  const std::uint64_t here = partition(state);
   // A parent is evaluated before its successors, so every atom and pair of its own is in its partition's
   // table: in the same partition only those touching a changed variable can be new (the same novelty and the
   // same table as a full count, for about changed x variables tests instead of variables² / 2).
   const std::vector<std::uint32_t>* changed = nullptr;
-  std::int64_t parent_unmet = 0, parent_relaxed = 0;
-  if (parent != nullptr && partition(parent, parent_unmet, parent_relaxed) == here) {
+  if (parent != nullptr && partition(parent) == here) {
     NoveltyTable::changed_variables(task_, parent, state, changed_);
     changed = &changed_;
   }
+  const auto unmet = static_cast<std::int64_t>(here >> 32), relaxed = static_cast<std::int64_t>(here & 0xFFFFFFFFU);
   key = {novelty_.evaluate(here, state, changed), unmet, -relaxed};
   return true;
 }

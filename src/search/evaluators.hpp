@@ -52,8 +52,8 @@ class WidthEvaluator final : public NodeEvaluator {
   [[nodiscard]] std::size_t memory_bytes() const override { return novelty_.memory_bytes(); }
 
  private:
-  // The novelty partition: unmet goals, and atoms of the initial state's relaxed plan that hold.
-  [[nodiscard]] std::uint64_t partition(const Word* state, std::int64_t& unmet, std::int64_t& relaxed) const;
+  // The novelty partition: unmet goals (high 32 bits), and atoms of the initial state's relaxed plan that hold.
+  [[nodiscard]] std::uint64_t partition(const Word* state) const;
 
   const CompiledTask& task_;
   NoveltyTable novelty_;

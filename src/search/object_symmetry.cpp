@@ -612,13 +612,18 @@ void ObjectSymmetry::canonicalise(Word* state, Workspace& workspace, std::vector
   constexpr std::uint32_t max_rounds = 64;
   workspace.pair_stamp.assign(pairs_.size(), 0);
   dirty.assign(cliques_.size(), parent == nullptr ? 1 : 0);
-  auto enqueue = [&](std::uint32_t var, std::uint32_t round, std::vector<std::uint32_t>& into,
-                     const std::vector<std::vector<std::uint32_t>>& pairs_by_var) {
-    for (const std::uint32_t q : pairs_by_var[var])
+  auto queue_pairs = [&](const std::vector<std::uint32_t>& pairs, std::uint32_t round,
+                         std::vector<std::uint32_t>& into) {
+    for (const std::uint32_t q : pairs)
       if (workspace.pair_stamp[q] != round) {
         workspace.pair_stamp[q] = round;
         into.push_back(q);
       }
+  };
+  // What a changed variable can affect: the pairs by `pairs_by_var`, and its clique.
+  auto enqueue = [&](std::uint32_t var, std::uint32_t round, std::vector<std::uint32_t>& into,
+                     const std::vector<std::vector<std::uint32_t>>& pairs_by_var) {
+    queue_pairs(pairs_by_var[var], round, into);
     if (clique_of_var_[var] != missing) dirty[clique_of_var_[var]] = 1;
   };
   queue.clear();
@@ -634,19 +639,14 @@ void ObjectSymmetry::canonicalise(Word* state, Workspace& workspace, std::vector
   // Sorting a clique and swapping a pair that moves its variables (childsnack's trays, whose swap renames the
   // trays in the sandwiches' values) can undo each other, so the cliques are sorted before the pairs and once
   // after: equivalent states that differ by a permutation within cliques still end the same.
-  auto sort_dirty_cliques = [&](bool queue_pairs) {
+  auto sort_dirty_cliques = [&](bool then_pairs) {
     for (std::uint32_t c = 0; c < cliques_.size(); ++c) {
       if (dirty[c] == 0) continue;
       dirty[c] = 0;
       bool swapped = false;
       sort_clique(state, c, workspace, swaps, [&](std::uint32_t var) {
         swapped = true;
-        if (!queue_pairs) return;
-        for (const std::uint32_t q : pairs_moving_var_[var])
-          if (workspace.pair_stamp[q] != 1) {
-            workspace.pair_stamp[q] = 1;
-            queue.push_back(q);
-          }
+        if (then_pairs) queue_pairs(pairs_moving_var_[var], 1, queue);
       });
       if (swapped) next_call();
     }
