@@ -79,6 +79,34 @@ std::vector<task::FactId> landmark_facts(const LandmarkGraph& g) {
   return facts;
 }
 
+// The landmark count along a walk from the initial state.
+struct CountWalk {
+  CountWalk(const task::Task& t, const LandmarkGraph& g)
+      : compiled(t),
+        transition(compiled),
+        count(compiled, g, true),
+        state(compiled.layout.words()),
+        next(state.size()),
+        accepted(count.words()),
+        after(count.words()) {
+    transition.initial_state(state.data());
+    count.initial(state.data(), accepted.data());
+  }
+  std::int64_t estimate() { return count.evaluate(state.data(), accepted.data()); }
+  // Applies `op` and carries the accepted landmarks over.
+  void step(task::OperatorId op) {
+    transition.apply(state.data(), op, next.data());
+    count.progress(accepted.data(), next.data(), after.data());
+    state.swap(next);
+    accepted.swap(after);
+  }
+  detail::CompiledTask compiled;
+  detail::Transition transition;
+  landmarks::LandmarkCount count;
+  std::vector<detail::Word> state, next;
+  std::vector<std::uint64_t> accepted, after;
+};
+
 TEST(Landmarks, DoorTaskLandmarksAndGreedyNecessaryOrderings) {
   for (bool conditional : {false, true}) {
     SCOPED_TRACE(conditional ? "key by a conditional effect" : "key by a precondition");
@@ -130,19 +158,53 @@ TEST(Landmarks, ReasonableOrderingBeforeAGoalThatMustBeLeft) {
   const auto reasonable = orderings(g, OrderingKind::reasonable);
   EXPECT_NE(std::find(reasonable.begin(), reasonable.end(), std::make_pair(at_c, at_b)), reasonable.end());
 
-  const detail::CompiledTask compiled(t);
-  detail::Transition transition(compiled);
-  landmarks::LandmarkCount count(compiled, g, true);
-  std::vector<detail::Word> s(compiled.layout.words()), next(s.size());
-  transition.initial_state(s.data());
-  std::vector<std::uint64_t> accepted(count.words()), after(count.words());
-  count.initial(s.data(), accepted.data());
-  EXPECT_EQ(count.evaluate(s.data(), accepted.data()), 3);
+  CountWalk walk(t, g);
+  EXPECT_EQ(walk.estimate(), 3);
   // move-a-b: at-b holds but is not accepted (C comes first), and at-a, left for B, is required again (at-c
   // needs it): 3 + 1. Accepting at-b would have given 2 + 1.
-  transition.apply(s.data(), 0, next.data());
-  count.progress(accepted.data(), next.data(), after.data());
-  EXPECT_EQ(count.evaluate(next.data(), after.data()), 4);
+  walk.step(0);
+  EXPECT_EQ(walk.estimate(), 4);
+}
+
+TEST(Landmarks, AchieversNeedingOneFactOfAPredicateEachGiveADisjunctiveLandmark) {
+  // The goal is reached by report-a (needs the sample of A) or report-b (the sample of B); the samples come from
+  // take-a and take-b, which spend the one sampling token. Neither sample is a landmark, their disjunction is;
+  // it is ordered before the goal, holds once one sample holds, and the token (shared by both takers) is a
+  // simple landmark below it.
+  task::TaskBuilder b;
+  const task::FactId token = b.add_fact("(token)"), sample_a = b.add_fact("(sample a)");
+  const task::FactId sample_b = b.add_fact("(sample b)"), done = b.add_fact("(reported)");
+  auto op = [&](const char* name, std::vector<task::FactId> pre, task::FactId add, bool spends_token) {
+    b.begin_operator(name, {}, 1);
+    for (task::FactId f : pre) b.add_precondition({f, true});
+    b.add_effect(add, true);
+    if (spends_token) b.add_effect(token, false);
+  };
+  op("take-a", {token}, sample_a, true);
+  op("take-b", {token}, sample_b, true);
+  op("report-a", {sample_a}, done, false);
+  op("report-b", {sample_b}, done, false);
+  b.set_initial({token});
+  b.set_goal({{done, true}});
+  const task::Task t = b.finish();
+  const LandmarkGraph g(t);
+  ASSERT_EQ(g.size(), 3U);
+  std::uint32_t disjunction = LandmarkGraph::no_landmark;
+  for (std::uint32_t i = 0; i < g.size(); ++i)
+    if (g.landmark(i).disjunctive()) disjunction = i;
+  ASSERT_NE(disjunction, LandmarkGraph::no_landmark);
+  EXPECT_EQ(g.landmark(disjunction).facts, (std::vector<task::FactId>{sample_a, sample_b}));
+  EXPECT_EQ(g.of_fact(sample_a), LandmarkGraph::no_landmark);
+  EXPECT_TRUE(g.has_ordering(disjunction, g.of_fact(done), OrderingKind::greedy_necessary));
+  EXPECT_EQ(g.landmark(disjunction).achievers.size(), 2U);
+
+  CountWalk walk(t, g);
+  EXPECT_EQ(walk.estimate(), 2);  // the disjunction and the goal
+  std::vector<std::uint32_t> preferred;
+  walk.count.preferred(walk.state.data(), std::vector<std::uint32_t>{0, 1}, preferred);
+  EXPECT_EQ(preferred.size(), 2U);  // either taker achieves the disjunction
+  walk.step(1);                     // take-b
+  EXPECT_EQ(walk.estimate(), 1);
 }
 
 TEST(Landmarks, UnreachableGoalIsReported) {
@@ -158,15 +220,9 @@ TEST(Landmarks, UnreachableGoalIsReported) {
 TEST(Landmarks, CountFollowsAcceptedLandmarksAlongAPath) {
   const DoorTask probe = door_task({{0, true}});
   const DoorTask t = door_task({{probe.at_c, true}});
-  const detail::CompiledTask compiled(t.task);
-  detail::Transition transition(compiled);
   const LandmarkGraph g(t.task);
-  landmarks::LandmarkCount count(compiled, g, true);
-  std::vector<detail::Word> s(compiled.layout.words()), next(s.size());
-  transition.initial_state(s.data());
-  std::vector<std::uint64_t> accepted(count.words()), after(count.words());
-  count.initial(s.data(), accepted.data());
-  EXPECT_EQ(count.evaluate(s.data(), accepted.data()), 4);  // all but at-a
+  CountWalk walk(t.task, g);
+  EXPECT_EQ(walk.estimate(), 4);  // all but at-a
   // The preferred operator achieves a landmark whose predecessors are accepted: pick-key or move-a-b.
   auto op_named = [&](std::string_view name) {
     for (task::OperatorId o = 0; o < t.task.num_operators(); ++o)
@@ -174,34 +230,20 @@ TEST(Landmarks, CountFollowsAcceptedLandmarksAlongAPath) {
     return task::OperatorId{0};
   };
   std::vector<std::uint32_t> preferred;
-  count.preferred(s.data(), std::vector<std::uint32_t>{op_named("move-a-b"), op_named("pick-key")}, preferred);
-  std::sort(preferred.begin(), preferred.end());
+  walk.count.preferred(walk.state.data(), std::vector<std::uint32_t>{op_named("move-a-b"), op_named("pick-key")},
+                       preferred);
   EXPECT_EQ(preferred.size(), 2U);
   // Walk: move-a-b first: at-b is accepted, but at-a is now required again (the key, not yet accepted, needs
   // it), so the estimate stays 3 + 1; back at A, at-b is required again in turn (door-open needs it).
-  transition.apply(s.data(), op_named("move-a-b"), next.data());
-  count.progress(accepted.data(), next.data(), after.data());
-  EXPECT_EQ(count.evaluate(next.data(), after.data()), 4);
-  s = next;
-  accepted = after;
-  transition.apply(s.data(), op_named("move-b-a"), next.data());
-  count.progress(accepted.data(), next.data(), after.data());
-  EXPECT_EQ(count.evaluate(next.data(), after.data()), 4);  // 3 not accepted + at-b required again
-  s = next;
-  accepted = after;
-  transition.apply(s.data(), op_named("pick-key"), next.data());
-  count.progress(accepted.data(), next.data(), after.data());
-  EXPECT_EQ(count.evaluate(next.data(), after.data()), 3);  // at-c, door-open + at-b required again
-  s = next;
-  accepted = after;
-  for (const char* name : {"move-a-b", "open-door", "move-b-c"}) {
-    transition.apply(s.data(), op_named(name), next.data());
-    count.progress(accepted.data(), next.data(), after.data());
-    s = next;
-    accepted = after;
-  }
-  EXPECT_TRUE(compiled.is_goal(s.data()));
-  EXPECT_EQ(count.evaluate(s.data(), accepted.data()), 0);
+  walk.step(op_named("move-a-b"));
+  EXPECT_EQ(walk.estimate(), 4);
+  walk.step(op_named("move-b-a"));
+  EXPECT_EQ(walk.estimate(), 4);  // 3 not accepted + at-b required again
+  walk.step(op_named("pick-key"));
+  EXPECT_EQ(walk.estimate(), 3);  // at-c, door-open + at-b required again
+  for (const char* name : {"move-a-b", "open-door", "move-b-c"}) walk.step(op_named(name));
+  EXPECT_TRUE(walk.compiled.is_goal(walk.state.data()));
+  EXPECT_EQ(walk.estimate(), 0);
 }
 
 TEST(Landmarks, LamaSolvesTheBundledClassicDomainsWithValidPlans) {

@@ -9,18 +9,22 @@ LandmarkCount::LandmarkCount(const detail::CompiledTask& task, const LandmarkGra
       graph_(graph),
       unit_costs_(unit_costs),
       words_(static_cast<std::uint32_t>((graph.size() + 63) / 64)),
-      var_(graph.size()),
-      value_(graph.size()),
       achievable_(graph.size()),
       needed_(graph.size()),
       applicable_mask_(task.operators.size()),
       preferred_mask_(task.operators.size()) {
+  begin_.push_back(0);
   for (std::uint32_t i = 0; i < graph.size(); ++i) {
-    const task::FactInfo& fact = task.task.fact(graph.landmark(i).fact);
-    var_[i] = fact.variable;
-    value_[i] = fact.value;
+    bool derived = false;
+    for (task::FactId f : graph.landmark(i).facts) {
+      const task::FactInfo& fact = task.task.fact(f);
+      var_.push_back(fact.variable);
+      value_.push_back(fact.value);
+      derived = derived || fact.derived;
+    }
+    begin_.push_back(static_cast<std::uint32_t>(var_.size()));
     // Achieved by an operator, or derived (min_cost 0 without operator achievers means an axiom adds it).
-    achievable_[i] = !graph.landmark(i).achievers.empty() || fact.derived ? 1 : 0;
+    achievable_[i] = !graph.landmark(i).achievers.empty() || derived ? 1 : 0;
   }
   if (words_ == 0) words_ = 1;
 }
@@ -78,29 +82,35 @@ void LandmarkCount::preferred(const Word* state, std::span<const std::uint32_t> 
   out.clear();
   if (last_accepted_ == nullptr) return;
   for (std::uint32_t op : applicable) applicable_mask_[op] = 1;
-  for (std::uint32_t i = 0; i < graph_.size(); ++i) {
-    if (!needed_[i] || holds(state, i)) continue;
-    const Landmark& l = graph_.landmark(i);
-    bool leaf = true;
-    for (std::uint32_t o : l.parents)
-      if (!test(last_accepted_, graph_.orderings()[o].from)) {
-        leaf = false;
-        break;
+  // Achievers of simple landmarks first; those of disjunctive ones only when there are none (Fast Downward's
+  // rule: a disjunction is the weaker hint).
+  for (const bool disjunctive : {false, true}) {
+    if (disjunctive && !out.empty()) break;
+    for (std::uint32_t i = 0; i < graph_.size(); ++i) {
+      if (!needed_[i] || holds(state, i)) continue;
+      const Landmark& l = graph_.landmark(i);
+      if (l.disjunctive() != disjunctive) continue;
+      bool leaf = true;
+      for (std::uint32_t o : l.parents)
+        if (!test(last_accepted_, graph_.orderings()[o].from)) {
+          leaf = false;
+          break;
+        }
+      if (!leaf) continue;
+      for (const Achiever& a : l.achievers) {
+        if (!applicable_mask_[a.op] || preferred_mask_[a.op]) continue;
+        if (a.effect != Achiever::no_effect) {
+          bool fires = true;
+          for (const task::Literal& c : task_.task.effect(a.effect).condition)
+            if (!literal_holds(state, c)) {
+              fires = false;
+              break;
+            }
+          if (!fires) continue;
+        }
+        preferred_mask_[a.op] = 1;
+        out.push_back(a.op);
       }
-    if (!leaf) continue;
-    for (const Achiever& a : l.achievers) {
-      if (!applicable_mask_[a.op] || preferred_mask_[a.op]) continue;
-      if (a.effect != Achiever::no_effect) {
-        bool fires = true;
-        for (const task::Literal& c : task_.task.effect(a.effect).condition)
-          if (!literal_holds(state, c)) {
-            fires = false;
-            break;
-          }
-        if (!fires) continue;
-      }
-      preferred_mask_[a.op] = 1;
-      out.push_back(a.op);
     }
   }
   for (std::uint32_t op : applicable) applicable_mask_[op] = 0;

@@ -1,7 +1,8 @@
 #pragma once
 // The landmark-count heuristic of LAMA (Richter and Westphal, JAIR 2010) over packed states. Each state carries
 // the set of landmarks accepted on the path that reached it: the parent's, plus every landmark true in the state
-// whose predecessors (in every ordering) were accepted in the parent. The estimate counts (or, with costs, sums
+// whose predecessors (in every ordering) were accepted in the parent; a disjunctive landmark is true when one of
+// its facts is. The estimate counts (or, with costs, sums
 // the cheapest achiever cost of) the landmarks not yet accepted plus those required again: accepted, false now,
 // and a goal or greedy-necessarily ordered before a landmark not yet accepted. It is not admissible.
 
@@ -35,8 +36,11 @@ class LandmarkCount {
   [[nodiscard]] std::size_t size() const { return graph_.size(); }
 
  private:
+  // A landmark holds when one of its facts does.
   [[nodiscard]] bool holds(const Word* state, std::uint32_t landmark) const {
-    return task_.layout.get(state, var_[landmark]) == value_[landmark];
+    for (std::uint32_t k = begin_[landmark]; k < begin_[landmark + 1]; ++k)
+      if (task_.layout.get(state, var_[k]) == value_[k]) return true;
+    return false;
   }
   [[nodiscard]] bool literal_holds(const Word* state, const task::Literal& l) const;
   static bool test(const std::uint64_t* set, std::uint32_t i) { return (set[i >> 6] >> (i & 63)) & 1U; }
@@ -45,7 +49,7 @@ class LandmarkCount {
   const LandmarkGraph& graph_;
   bool unit_costs_;
   std::uint32_t words_;
-  std::vector<std::uint32_t> var_, value_;
+  std::vector<std::uint32_t> begin_, var_, value_;  // landmark i: facts (var_[k], value_[k]), k in [begin_[i], begin_[i+1])
   std::vector<std::uint8_t> achievable_;
   std::vector<std::uint8_t> needed_;  // of the last evaluate()
   std::vector<std::uint8_t> applicable_mask_;

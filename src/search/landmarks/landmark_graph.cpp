@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <deque>
 #include <limits>
+#include <string_view>
 #include <tuple>
+#include <unordered_map>
 
 namespace artiplan::search::landmarks {
 
@@ -92,9 +94,9 @@ class EffectRelaxation {
   [[nodiscard]] bool is_operator(std::uint32_t unit) const { return unit < num_ops_; }
   [[nodiscard]] std::uint32_t task_effect(std::uint32_t e) const { return eff_task_effect_[e]; }
 
-  /// Relaxed reachability from the initial state without the effects that add `excluded` (no_fact: none).
+  /// Relaxed reachability from the initial state without the effects that add a fact of `excluded`.
   /// Afterwards reached(f) and enabled(e) (every precondition and condition of effect e reached) can be asked.
-  void explore(task::FactId excluded) {
+  void explore(std::span<const task::FactId> excluded) {
     std::fill(reached_.begin(), reached_.end(), 0);
     for (std::uint32_t u = 0; u < unit_left_.size(); ++u) unit_left_[u] = unit_pre_begin_[u + 1] - unit_pre_begin_[u];
     for (std::uint32_t e = 0; e < eff_left_.size(); ++e) eff_left_[e] = eff_cond_begin_[e + 1] - eff_cond_begin_[e] + 1;
@@ -114,21 +116,20 @@ class EffectRelaxation {
   [[nodiscard]] bool reached(task::FactId f) const { return reached_[f] != 0; }
   [[nodiscard]] bool enabled(std::uint32_t e) const { return eff_left_[e] == 0; }
 
-  static constexpr task::FactId no_fact = 0xFFFFFFFFU;
-
  private:
   void reach(task::FactId f) {
     if (reached_[f]) return;
     reached_[f] = 1;
     queue_.push_back(f);
   }
-  void enable_unit(std::uint32_t u, task::FactId excluded) {
+  void enable_unit(std::uint32_t u, std::span<const task::FactId> excluded) {
     for (std::uint32_t e = unit_effect_begin_[u]; e < unit_effect_begin_[u + 1]; ++e)
       if (--eff_left_[e] == 0) fire(e, excluded);
   }
-  void fire(std::uint32_t e, task::FactId excluded) {
+  void fire(std::uint32_t e, std::span<const task::FactId> excluded) {
     const auto adds = eff_add(e);
-    if (excluded != no_fact && std::find(adds.begin(), adds.end(), excluded) != adds.end()) return;
+    for (task::FactId x : excluded)
+      if (std::find(adds.begin(), adds.end(), x) != adds.end()) return;
     for (task::FactId f : adds) reach(f);
   }
 
@@ -174,19 +175,59 @@ LandmarkGraph::LandmarkGraph(const task::Task& task, bool unit_costs, const std:
   EffectRelaxation relaxation(task);
   std::vector<std::uint8_t> initially(task.num_facts(), 0);
   for (task::FactId f : task.initial_facts()) initially[f] = 1;
-  std::vector<std::vector<std::uint32_t>> gn_parents;  // per landmark: facts ordered greedy-necessarily before
+  std::vector<std::uint32_t> in_disjunction(task.num_facts(), no_landmark);  // per fact
+  std::vector<std::uint8_t> dropped;  // per landmark: a disjunction one of whose facts is a simple landmark
   auto add_landmark = [&](task::FactId f) {
     if (of_fact_[f] != no_landmark) return of_fact_[f];
+    if (in_disjunction[f] != no_landmark) dropped[in_disjunction[f]] = 1;  // the simple landmark implies it
     Landmark l;
     l.fact = f;
+    l.facts = {f};
     l.initially_true = initially[f] != 0;
     of_fact_[f] = static_cast<std::uint32_t>(landmarks_.size());
     landmarks_.push_back(std::move(l));
+    dropped.push_back(0);
     return of_fact_[f];
   };
+  // The disjunctive landmark of `facts` (increasing), or no_landmark when one of them holds initially (the
+  // disjunction says nothing), is a simple landmark (which says more) or belongs to another disjunction.
+  auto add_disjunctive = [&](std::vector<task::FactId> facts) {
+    std::uint32_t existing = no_landmark;
+    for (task::FactId f : facts) {
+      if (initially[f] != 0 || of_fact_[f] != no_landmark) return no_landmark;
+      if (in_disjunction[f] == no_landmark) continue;
+      if (existing != no_landmark && existing != in_disjunction[f]) return no_landmark;
+      existing = in_disjunction[f];
+    }
+    if (existing != no_landmark)
+      return landmarks_[existing].facts == facts && dropped[existing] == 0 ? existing : no_landmark;
+    const auto id = static_cast<std::uint32_t>(landmarks_.size());
+    for (task::FactId f : facts) in_disjunction[f] = id;
+    Landmark l;
+    l.fact = facts.front();
+    l.facts = std::move(facts);
+    landmarks_.push_back(std::move(l));
+    dropped.push_back(0);
+    return id;
+  };
+  // Disjunctions are drawn from facts of one predicate: the first word of the name, "(available cdk1)".
+  std::vector<std::uint32_t> fact_class(task.num_facts(), no_landmark);
+  std::uint32_t num_classes = 0;
+  {
+    std::unordered_map<std::string_view, std::uint32_t> ids;
+    for (task::FactId f = 0; f < task.num_facts(); ++f) {
+      const task::FactInfo& info = task.fact(f);
+      const std::string_view name = info.name;
+      if (info.derived || name.size() < 3 || name.front() != '(') continue;
+      const std::string_view predicate = name.substr(1, name.find_first_of(" )", 1) - 1);
+      if (predicate.empty() || predicate == "not") continue;
+      fact_class[f] = ids.try_emplace(predicate, static_cast<std::uint32_t>(ids.size())).first->second;
+    }
+    num_classes = static_cast<std::uint32_t>(ids.size());
+  }
   // The relaxation from the initial state decides which facts exist at all; derived facts true initially come
   // from the axioms, so they count as initially true only when reached by axioms alone (not decided here).
-  relaxation.explore(EffectRelaxation::no_fact);
+  relaxation.explore({});
   for (const task::Literal& g : task.goal()) {
     if (!g.positive) continue;
     const std::uint32_t id = add_landmark(g.fact);
@@ -196,37 +237,54 @@ LandmarkGraph::LandmarkGraph(const task::Task& task, bool unit_costs, const std:
   std::vector<std::uint32_t> shared_count(task.num_facts(), 0);
   std::vector<std::uint32_t> stamp(task.num_facts(), 0);
   std::vector<task::FactId> touched;
+  std::vector<std::uint32_t> class_count(num_classes, 0), class_stamp(num_classes, 0), touched_classes;
+  std::vector<std::pair<std::uint32_t, task::FactId>> class_facts;  // (class, precondition) of the achievers
+  std::vector<std::uint32_t> achievers;
   // Back-chaining: every landmark not initially true gets the shared preconditions of its possible first
-  // achievers as new landmarks, ordered greedy-necessarily before it.
+  // achievers as new landmarks, ordered greedy-necessarily before it; and, for each predicate of which every
+  // first achiever needs a fact, the set of those facts as a disjunctive landmark (2 to 4 facts).
   for (std::uint32_t next = 0; next < landmarks_.size() && !unreachable_; ++next) {
     if (stop && stop()) {
       truncated_ = true;
       break;
     }
-    const task::FactId fact = landmarks_[next].fact;
-    if (landmarks_[next].initially_true) continue;
-    relaxation.explore(fact);
-    std::uint32_t first_achievers = 0;
-    touched.clear();
-    for (std::uint32_t e : relaxation.adders(fact)) {
-      if (!relaxation.enabled(e)) continue;
-      ++first_achievers;
-      const std::uint32_t unit = relaxation.unit_of(e);
-      auto count = [&](task::FactId f) {
-        if (stamp[f] == first_achievers) return;  // listed twice in one achiever
-        stamp[f] = first_achievers;
-        if (shared_count[f]++ == 0) touched.push_back(f);
-      };
-      for (task::FactId f : relaxation.unit_pre(unit)) count(f);
-      for (task::FactId f : relaxation.eff_cond(e)) count(f);
-    }
+    if (landmarks_[next].initially_true || dropped[next] != 0) continue;
+    const std::vector<task::FactId> facts = landmarks_[next].facts;  // a copy: landmarks_ grows below
+    relaxation.explore(facts);
+    achievers.clear();
+    for (task::FactId f : facts)
+      for (std::uint32_t e : relaxation.adders(f))
+        if (relaxation.enabled(e)) achievers.push_back(e);
+    std::sort(achievers.begin(), achievers.end());
+    achievers.erase(std::unique(achievers.begin(), achievers.end()), achievers.end());
+    const auto first_achievers = static_cast<std::uint32_t>(achievers.size());
     if (first_achievers == 0) {
       unreachable_ = true;
       break;
     }
+    touched.clear();
+    touched_classes.clear();
+    class_facts.clear();
+    for (std::uint32_t k = 0; k < first_achievers; ++k) {
+      const std::uint32_t e = achievers[k];
+      auto count = [&](task::FactId f) {
+        if (stamp[f] == k + 1) return;  // listed twice in one achiever
+        stamp[f] = k + 1;
+        if (shared_count[f]++ == 0) touched.push_back(f);
+        const std::uint32_t c = fact_class[f];
+        if (c == no_landmark) return;
+        class_facts.emplace_back(c, f);
+        if (class_stamp[c] == k + 1) return;
+        class_stamp[c] = k + 1;
+        if (class_count[c]++ == 0) touched_classes.push_back(c);
+      };
+      for (task::FactId f : relaxation.unit_pre(relaxation.unit_of(e))) count(f);
+      for (task::FactId f : relaxation.eff_cond(e)) count(f);
+    }
     std::vector<std::uint32_t> parents;
     for (task::FactId f : touched) {
-      if (shared_count[f] == first_achievers && f != fact) parents.push_back(f);
+      if (shared_count[f] == first_achievers && std::find(facts.begin(), facts.end(), f) == facts.end())
+        parents.push_back(f);
       shared_count[f] = 0;
       stamp[f] = 0;
     }
@@ -235,11 +293,55 @@ LandmarkGraph::LandmarkGraph(const task::Task& task, bool unit_costs, const std:
       const std::uint32_t p = add_landmark(f);
       orderings_.push_back({p, next, OrderingKind::greedy_necessary});
     }
+    std::sort(class_facts.begin(), class_facts.end());
+    class_facts.erase(std::unique(class_facts.begin(), class_facts.end()), class_facts.end());
+    std::sort(touched_classes.begin(), touched_classes.end());
+    for (std::uint32_t c : touched_classes) {
+      if (class_count[c] == first_achievers) {
+        const auto begin = std::lower_bound(class_facts.begin(), class_facts.end(), std::make_pair(c, 0U));
+        auto end = begin;
+        while (end != class_facts.end() && end->first == c) ++end;
+        const auto size = static_cast<std::size_t>(end - begin);
+        if (size >= 2 && size <= 4) {
+          std::vector<task::FactId> disjunction;
+          for (auto it = begin; it != end; ++it) disjunction.push_back(it->second);
+          const std::uint32_t d = add_disjunctive(std::move(disjunction));
+          if (d != no_landmark && d != next) orderings_.push_back({d, next, OrderingKind::greedy_necessary});
+        }
+      }
+      class_count[c] = 0;
+      class_stamp[c] = 0;
+    }
+  }
+  // Disjunctions that a simple landmark found later implies are left out.
+  if (std::find(dropped.begin(), dropped.end(), 1) != dropped.end()) {
+    std::vector<std::uint32_t> index(landmarks_.size(), no_landmark);
+    std::uint32_t kept = 0;
+    for (std::uint32_t i = 0; i < landmarks_.size(); ++i) {
+      if (dropped[i] != 0) continue;
+      index[i] = kept;
+      if (kept != i) landmarks_[kept] = std::move(landmarks_[i]);
+      ++kept;
+    }
+    landmarks_.resize(kept);
+    std::erase_if(orderings_,
+                  [&](const Ordering& o) { return index[o.from] == no_landmark || index[o.to] == no_landmark; });
+    for (Ordering& o : orderings_) {
+      o.from = index[o.from];
+      o.to = index[o.to];
+    }
+    for (std::uint32_t& l : of_fact_)
+      if (l != no_landmark) l = index[l];
   }
   // Achievers (operators only) and cheapest cost of each landmark.
   for (Landmark& l : landmarks_) {
     l.min_cost = std::numeric_limits<std::int64_t>::max();
-    for (std::uint32_t e : relaxation.adders(l.fact)) {
+    achievers.clear();
+    for (task::FactId f : l.facts)
+      for (std::uint32_t e : relaxation.adders(f)) achievers.push_back(e);
+    std::sort(achievers.begin(), achievers.end());
+    achievers.erase(std::unique(achievers.begin(), achievers.end()), achievers.end());
+    for (std::uint32_t e : achievers) {
       const std::uint32_t unit = relaxation.unit_of(e);
       if (!relaxation.is_operator(unit)) {
         l.min_cost = 0;  // derived by an axiom
@@ -258,10 +360,13 @@ LandmarkGraph::LandmarkGraph(const task::Task& task, bool unit_costs, const std:
         break;
       }
       if (landmarks_[a].initially_true) continue;
-      relaxation.explore(landmarks_[a].fact);
-      for (std::uint32_t b = 0; b < landmarks_.size(); ++b)
-        if (b != a && !landmarks_[b].initially_true && !relaxation.reached(landmarks_[b].fact))
+      relaxation.explore(landmarks_[a].facts);
+      for (std::uint32_t b = 0; b < landmarks_.size(); ++b) {
+        if (b == a || landmarks_[b].initially_true) continue;
+        const std::vector<task::FactId>& facts = landmarks_[b].facts;
+        if (std::none_of(facts.begin(), facts.end(), [&](task::FactId f) { return relaxation.reached(f); }))
           orderings_.push_back({a, b, OrderingKind::natural});
+      }
     }
   }
   auto index_orderings = [&] {
@@ -283,9 +388,11 @@ LandmarkGraph::LandmarkGraph(const task::Task& task, bool unit_costs, const std:
                    orderings_.end());
   index_orderings();
   // Reasonable orderings, approximated as in Hoffmann, Porteous and Sebastia (2004): A before B when achieving
-  // A destroys B and B must hold at the end (a goal) or together with A below a common later landmark.
+  // A destroys B and B must hold at the end (a goal) or together with A below a common later landmark. Between
+  // simple landmarks only, as in Fast Downward.
   std::vector<Ordering> reasonable;
   for (std::uint32_t b = 0; b < landmarks_.size(); ++b) {
+    if (landmarks_[b].disjunctive()) continue;
     std::vector<std::uint32_t> candidates;
     if (landmarks_[b].goal) {
       for (std::uint32_t a = 0; a < landmarks_.size(); ++a) candidates.push_back(a);
@@ -296,7 +403,7 @@ LandmarkGraph::LandmarkGraph(const task::Task& task, bool unit_costs, const std:
       candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
     }
     for (std::uint32_t a : candidates) {
-      if (a == b || landmarks_[a].initially_true) continue;
+      if (a == b || landmarks_[a].initially_true || landmarks_[a].disjunctive()) continue;
       if (has_ordering(a, b, OrderingKind::greedy_necessary) || has_ordering(a, b, OrderingKind::natural)) continue;
       if (interferes(task, landmarks_[a], landmarks_[b].fact)) reasonable.push_back({a, b, OrderingKind::reasonable});
     }
@@ -360,7 +467,7 @@ bool LandmarkGraph::has_ordering(std::uint32_t from, std::uint32_t to, OrderingK
 std::size_t LandmarkGraph::memory_bytes() const {
   std::size_t bytes = orderings_.capacity() * sizeof(Ordering) + of_fact_.capacity() * 4;
   for (const Landmark& l : landmarks_)
-    bytes += sizeof(Landmark) + l.achievers.capacity() * sizeof(Achiever) +
+    bytes += sizeof(Landmark) + l.facts.capacity() * 4 + l.achievers.capacity() * sizeof(Achiever) +
              (l.parents.capacity() + l.children.capacity()) * 4;
   return bytes;
 }

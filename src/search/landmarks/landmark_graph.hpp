@@ -3,7 +3,10 @@
 // Helmert and Westphal (AAAI 2008): back-chaining from the goals through the shared preconditions of each
 // landmark's possible first achievers, with conditional effects treated as "effect operators" whose
 // precondition is the operator's precondition plus the effect's condition. A landmark is a fact that every plan
-// makes true at some point (or that holds initially).
+// makes true at some point (or that holds initially). A disjunctive landmark is a set of 2 to 4 facts of one
+// predicate of which every plan makes one true: when a landmark's first achievers share no precondition but each
+// needs one fact of a predicate (pathways' goal steps, each needing one of two complexes), that set is one,
+// ordered greedy-necessarily before it (the RHW procedure, as in Fast Downward's lm_rhw).
 //
 // Orderings (A before B):
 //  - greedy-necessary: A holds in the state where B is first made true, in every plan (A is a shared
@@ -38,13 +41,15 @@ struct Achiever {
 };
 
 struct Landmark {
-  task::FactId fact = 0;
+  task::FactId fact = 0;            ///< the fact; of a disjunctive landmark, the first of `facts`
+  std::vector<task::FactId> facts;  ///< the landmark holds when one of these holds (increasing)
   bool goal = false;
   bool initially_true = false;
   std::vector<Achiever> achievers;      ///< every achiever in the task (operators only; axioms are left out)
   std::int64_t min_cost = 0;            ///< cheapest achiever's cost (0 for a derived fact)
   std::vector<std::uint32_t> parents;   ///< orderings into it (indices into orderings())
   std::vector<std::uint32_t> children;  ///< orderings out of it
+  [[nodiscard]] bool disjunctive() const { return facts.size() > 1; }
 };
 
 class LandmarkGraph {
@@ -56,7 +61,7 @@ class LandmarkGraph {
   [[nodiscard]] std::size_t size() const { return landmarks_.size(); }
   [[nodiscard]] const Landmark& landmark(std::uint32_t i) const { return landmarks_[i]; }
   [[nodiscard]] std::span<const Ordering> orderings() const { return orderings_; }
-  /// The landmark of a fact, or no_landmark.
+  /// The simple landmark of a fact, or no_landmark.
   [[nodiscard]] std::uint32_t of_fact(task::FactId fact) const { return of_fact_[fact]; }
   [[nodiscard]] bool has_ordering(std::uint32_t from, std::uint32_t to, OrderingKind kind) const;
   /// Whether generation was cut short by `stop`.
