@@ -362,10 +362,10 @@ LandmarkGraph::LandmarkGraph(const task::Task& task, bool unit_costs, const std:
       if (landmarks_[a].initially_true) continue;
       relaxation.explore(landmarks_[a].facts);
       for (std::uint32_t b = 0; b < landmarks_.size(); ++b) {
-        if (b == a || landmarks_[b].initially_true) continue;
-        const std::vector<task::FactId>& facts = landmarks_[b].facts;
-        if (std::none_of(facts.begin(), facts.end(), [&](task::FactId f) { return relaxation.reached(f); }))
-          orderings_.push_back({a, b, OrderingKind::natural});
+        // Into simple landmarks only, as in Fast Downward: a disjunction that must wait for its predecessors
+        // before it counts as accepted misled lama (depot p09: 280 192 expansions instead of 8 882).
+        if (b == a || landmarks_[b].initially_true || landmarks_[b].disjunctive()) continue;
+        if (!relaxation.reached(landmarks_[b].fact)) orderings_.push_back({a, b, OrderingKind::natural});
       }
     }
   }
