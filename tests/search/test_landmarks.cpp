@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "artiplan/search/heuristic.hpp"
 #include "search/compiled_task.hpp"
 #include "search/landmarks/landmark_count.hpp"
 #include "search/landmarks/landmark_graph.hpp"
@@ -205,6 +206,39 @@ TEST(Landmarks, AchieversNeedingOneFactOfAPredicateEachGiveADisjunctiveLandmark)
   EXPECT_EQ(preferred.size(), 2U);  // either taker achieves the disjunction
   walk.step(1);                     // take-b
   EXPECT_EQ(walk.estimate(), 1);
+}
+
+TEST(Landmarks, OnlyAFalseGoalWithoutAchieversIsADeadEnd) {
+  // use spends the token and makes b and c true at once; c is also made by make-c. Goals b, c and e (finish).
+  // After use, b holds but is not accepted (its natural predecessor c was not accepted before), so the token
+  // counts as required again for b; it has no achiever, yet the state is one step from the goal. Spoiling the
+  // goal keep, which nothing makes true again, is a dead end.
+  task::TaskBuilder b;
+  const task::FactId token = b.add_fact("(token)"), fact_b = b.add_fact("(b)"), fact_c = b.add_fact("(c)");
+  const task::FactId x = b.add_fact("(x)"), e = b.add_fact("(e)"), keep = b.add_fact("(keep)");
+  b.begin_operator("use", {}, 1);
+  b.add_precondition({token, true});
+  b.add_effect(fact_b, true);
+  b.add_effect(fact_c, true);
+  b.add_effect(token, false);
+  b.begin_operator("make-c", {}, 1);
+  b.add_precondition({x, true});
+  b.add_effect(fact_c, true);
+  b.begin_operator("finish", {}, 1);
+  b.add_effect(e, true);
+  b.begin_operator("spoil", {}, 1);
+  b.add_effect(keep, false);
+  b.set_initial({token, x, keep});
+  b.set_goal({{fact_b, true}, {fact_c, true}, {e, true}, {keep, true}});
+  const task::Task t = b.finish();
+  const LandmarkGraph g(t);
+  ASSERT_NE(g.of_fact(token), LandmarkGraph::no_landmark);
+  EXPECT_TRUE(g.has_ordering(g.of_fact(fact_c), g.of_fact(fact_b), OrderingKind::natural));
+  CountWalk walk(t, g);
+  walk.step(0);  // use
+  EXPECT_NE(walk.estimate(), search::Heuristic::dead_end);
+  walk.step(3);  // spoil
+  EXPECT_EQ(walk.estimate(), search::Heuristic::dead_end);
 }
 
 TEST(Landmarks, UnreachableGoalIsReported) {

@@ -66,7 +66,9 @@ std::int64_t LandmarkCount::evaluate(const Word* state, const std::uint64_t* acc
     }
     needed_[i] = needed ? 1 : 0;
     if (!needed) continue;
-    if (!achievable_[i] && !holds(state, i)) return Heuristic::dead_end;
+    // Only a goal proves a dead end: a landmark not accepted may have been reached already (acceptance waits
+    // for the predecessors), so the facts required again for it may never be needed.
+    if (l.goal && !achievable_[i] && !holds(state, i)) return Heuristic::dead_end;
     h += unit_costs_ ? 1 : l.min_cost;
   }
   return h;

@@ -27,7 +27,7 @@ class LandmarkCount {
   void initial(const Word* state, std::uint64_t* accepted) const;
   /// The accepted set of `state` reached from a parent with accepted set `parent` (`out` must not alias it).
   void progress(const std::uint64_t* parent, const Word* state, std::uint64_t* out) const;
-  /// The estimate, or Heuristic::dead_end when a landmark still needed has no achiever at all.
+  /// The estimate, or Heuristic::dead_end when a goal is false and has no achiever at all.
   [[nodiscard]] std::int64_t evaluate(const Word* state, const std::uint64_t* accepted);
   /// Applicable operators (of `applicable`) that achieve a needed landmark whose predecessors are all accepted,
   /// after the last evaluate() of this state.
