@@ -42,8 +42,11 @@ Outcome run_auto(const EngineInput& in) {
   // A goal agenda of several stages means goals that must be reached in order (the conditional articulated
   // model): the agenda engine solves those fastest, so it runs first, alone, for a slice long enough for the
   // largest such tasks measured. If that is not enough it joins the
-  // interleaved stages, starting again (what its first slice found is not kept).
+  // interleaved stages after lama, starting again (what its first slice found is not kept): on tasks whose
+  // ordered goals are not an articulated object's (woodworking), lama's first turn then comes before the
+  // agenda's second one (3 s to the plan where lama needs 0.01 s).
   Outcome first;
+  bool agenda_joins = false;
   if (in.context.goal_agenda().size() > 1) {
     // The agenda's search grows with operators x stages (1000 joints at 30 degrees: 24 000 operators, 1000
     // stages, 1-4 s); the slice grows with it, so that the other stages' relaxed tasks are not built for
@@ -55,9 +58,10 @@ Outcome run_auto(const EngineInput& in) {
     const bool decided = first.status == Status::solved || first.status == Status::memory_limit ||
                          (first.status == Status::unsolvable && first.complete);
     if (decided || !(in.guard.remaining() > 0)) return first;
-    stages.push_back(registered_stage("agenda", 2.0));
+    agenda_joins = true;
   }
   stages.push_back(registered_stage("lama", 0.5));
+  if (agenda_joins) stages.push_back(registered_stage("agenda", 2.0));
   // BFWS stores states up to swaps of interchangeable objects when the task has any: where a resource is
   // spread over many identical objects (cave diving's air tanks), the orderings of which object plays which
   // role are what exhausts plain search.
