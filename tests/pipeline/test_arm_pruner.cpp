@@ -70,7 +70,8 @@ TEST(ArmPruner, EveryPlanOfGeneratedScenesIsExecutedWithoutCollisions) {
     ASSERT_TRUE(planner.ground().ok());
     const articulated::Codec::Binding binding = codec.bind(planner.task());
     search::SearchOptions options;
-    options.limits.time_seconds = 20;
+    // Generous: what is tested is the answer, and a sanitizer build on a loaded machine is many times slower.
+    options.limits.time_seconds = 300;
     options.pruner = arm_pruner(binding, test, 90, initial, lies_flat);
     const Outcome outcome = planner.solve(options);
     if (!outcome.solved()) {

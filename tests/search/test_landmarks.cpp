@@ -173,8 +173,10 @@ TEST(Landmarks, AchieversNeedingOneFactOfAPredicateEachGiveADisjunctiveLandmark)
   // it is ordered before the goal, holds once one sample holds, and the token (shared by both takers) is a
   // simple landmark below it.
   task::TaskBuilder b;
-  const task::FactId token = b.add_fact("(token)"), sample_a = b.add_fact("(sample a)");
-  const task::FactId sample_b = b.add_fact("(sample b)"), done = b.add_fact("(reported)");
+  const std::string of_a[] = {"a"}, of_b[] = {"b"};
+  const task::FactId token = b.add_fact("(token)", "token", {}), sample_a = b.add_fact("(sample a)", "sample", of_a);
+  const task::FactId sample_b = b.add_fact("(sample b)", "sample", of_b);
+  const task::FactId done = b.add_fact("(reported)", "reported", {});
   auto op = [&](const char* name, std::vector<task::FactId> pre, task::FactId add, bool spends_token) {
     b.begin_operator(name, {}, 1);
     for (task::FactId f : pre) b.add_precondition({f, true});

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -18,8 +19,10 @@ namespace artiplan::robot {
 struct TransitOptions {
   std::uint64_t seed = 1;
   std::size_t max_iterations = 4000;  ///< RRT-Connect iterations (deterministic budget)
-  double max_seconds = 5.0;           ///< safety net; reaching it makes the result depend on the machine
-  double range = 0.6;                 ///< rad: longest edge RRT-Connect adds (joint-space L2)
+  /// Optional wall-clock cap for real-time use. Off by default: reaching it makes the result depend on the
+  /// machine and its load, while the iteration budget alone gives the same path everywhere.
+  double max_seconds = std::numeric_limits<double>::infinity();
+  double range = 0.6;  ///< rad: longest edge RRT-Connect adds (joint-space L2)
   std::size_t shortcut_attempts = 60;
 };
 

@@ -83,13 +83,14 @@ struct OperatorView {
   std::int64_t cost = 1;
 };
 
-/// A ground axiom `head <- body`. Axioms are stratified: every layer is evaluated to a fixpoint before the
-/// next, and a negative body literal over a derived fact only refers to a lower layer.
 /// A fact as the ground atom it stands for: the predicate and its objects (empty for facts made in code).
 struct AtomView {
   std::string_view predicate;
   std::span<const std::string> arguments;
 };
+
+/// A ground axiom `head <- body`. Axioms are stratified: every layer is evaluated to a fixpoint before the
+/// next, and a negative body literal over a derived fact only refers to a lower layer.
 
 struct AxiomView {
   std::span<const Literal> body;

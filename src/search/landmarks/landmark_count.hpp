@@ -2,9 +2,9 @@
 // The landmark-count heuristic of LAMA (Richter and Westphal, JAIR 2010) over packed states. Each state carries
 // the set of landmarks accepted on the path that reached it: the parent's, plus every landmark true in the state
 // whose predecessors (in every ordering) were accepted in the parent; a disjunctive landmark is true when one of
-// its facts is. The estimate counts (or, with costs, sums
-// the cheapest achiever cost of) the landmarks not yet accepted plus those required again: accepted, false now,
-// and a goal or greedy-necessarily ordered before a landmark not yet accepted. It is not admissible.
+// its facts is. The estimate counts (or, with costs, sums the cheapest achiever cost of) the landmarks not yet
+// accepted plus those required again: accepted, false now, and a goal or greedy-necessarily ordered before a
+// landmark not yet accepted. It is not admissible.
 
 #include <cstdint>
 #include <span>
@@ -49,7 +49,8 @@ class LandmarkCount {
   const LandmarkGraph& graph_;
   bool unit_costs_;
   std::uint32_t words_;
-  std::vector<std::uint32_t> begin_, var_, value_;  // landmark i: facts (var_[k], value_[k]), k in [begin_[i], begin_[i+1])
+  // Landmark i's facts: (var_[k], value_[k]) for k in [begin_[i], begin_[i + 1]).
+  std::vector<std::uint32_t> begin_, var_, value_;
   std::vector<std::uint8_t> achievable_;
   std::vector<std::uint8_t> needed_;  // of the last evaluate()
   std::vector<std::uint8_t> applicable_mask_;

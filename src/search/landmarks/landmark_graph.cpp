@@ -210,17 +210,14 @@ LandmarkGraph::LandmarkGraph(const task::Task& task, bool unit_costs, const std:
     dropped.push_back(0);
     return id;
   };
-  // Disjunctions are drawn from facts of one predicate: the first word of the name, "(available cdk1)".
+  // Disjunctions are drawn from the facts of one predicate (not derived ones, nor facts made in code).
   std::vector<std::uint32_t> fact_class(task.num_facts(), no_landmark);
   std::uint32_t num_classes = 0;
   {
     std::unordered_map<std::string_view, std::uint32_t> ids;
     for (task::FactId f = 0; f < task.num_facts(); ++f) {
-      const task::FactInfo& info = task.fact(f);
-      const std::string_view name = info.name;
-      if (info.derived || name.size() < 3 || name.front() != '(') continue;
-      const std::string_view predicate = name.substr(1, name.find_first_of(" )", 1) - 1);
-      if (predicate.empty() || predicate == "not") continue;
+      const std::string_view predicate = task.atom(f).predicate;
+      if (task.fact(f).derived || predicate.empty()) continue;
       fact_class[f] = ids.try_emplace(predicate, static_cast<std::uint32_t>(ids.size())).first->second;
     }
     num_classes = static_cast<std::uint32_t>(ids.size());
@@ -240,6 +237,15 @@ LandmarkGraph::LandmarkGraph(const task::Task& task, bool unit_costs, const std:
   std::vector<std::uint32_t> class_count(num_classes, 0), class_stamp(num_classes, 0), touched_classes;
   std::vector<std::pair<std::uint32_t, task::FactId>> class_facts;  // (class, precondition) of the achievers
   std::vector<std::uint32_t> achievers;
+  // The effects adding one of `facts`, each once (only those enabled in the last exploration, if asked).
+  auto collect_adders = [&](std::span<const task::FactId> facts, bool enabled_only) {
+    achievers.clear();
+    for (task::FactId f : facts)
+      for (std::uint32_t e : relaxation.adders(f))
+        if (!enabled_only || relaxation.enabled(e)) achievers.push_back(e);
+    std::sort(achievers.begin(), achievers.end());
+    achievers.erase(std::unique(achievers.begin(), achievers.end()), achievers.end());
+  };
   // Back-chaining: every landmark not initially true gets the shared preconditions of its possible first
   // achievers as new landmarks, ordered greedy-necessarily before it; and, for each predicate of which every
   // first achiever needs a fact, the set of those facts as a disjunctive landmark (2 to 4 facts).
@@ -251,12 +257,7 @@ LandmarkGraph::LandmarkGraph(const task::Task& task, bool unit_costs, const std:
     if (landmarks_[next].initially_true || dropped[next] != 0) continue;
     const std::vector<task::FactId> facts = landmarks_[next].facts;  // a copy: landmarks_ grows below
     relaxation.explore(facts);
-    achievers.clear();
-    for (task::FactId f : facts)
-      for (std::uint32_t e : relaxation.adders(f))
-        if (relaxation.enabled(e)) achievers.push_back(e);
-    std::sort(achievers.begin(), achievers.end());
-    achievers.erase(std::unique(achievers.begin(), achievers.end()), achievers.end());
+    collect_adders(facts, true);
     const auto first_achievers = static_cast<std::uint32_t>(achievers.size());
     if (first_achievers == 0) {
       unreachable_ = true;
@@ -336,11 +337,7 @@ LandmarkGraph::LandmarkGraph(const task::Task& task, bool unit_costs, const std:
   // Achievers (operators only) and cheapest cost of each landmark.
   for (Landmark& l : landmarks_) {
     l.min_cost = std::numeric_limits<std::int64_t>::max();
-    achievers.clear();
-    for (task::FactId f : l.facts)
-      for (std::uint32_t e : relaxation.adders(f)) achievers.push_back(e);
-    std::sort(achievers.begin(), achievers.end());
-    achievers.erase(std::unique(achievers.begin(), achievers.end()), achievers.end());
+    collect_adders(l.facts, false);
     for (std::uint32_t e : achievers) {
       const std::uint32_t unit = relaxation.unit_of(e);
       if (!relaxation.is_operator(unit)) {
