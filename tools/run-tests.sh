@@ -5,7 +5,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh
 jobs=$(nproc)
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+# Tests on (run-demo.sh configures this directory without them); the benchmark tools off, as no test runs them
+# (docs/benchmarks.md builds them).
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DARTIPLAN_BUILD_TESTS=ON -DARTIPLAN_BUILD_BENCHMARKS=OFF
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs" --timeout 600
 if [ "${ARTIPLAN_SKIP_SANITIZERS:-0}" != 1 ]; then
