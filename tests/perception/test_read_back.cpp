@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ostream>
+#include <string>
 
 #include "artiplan/perception/perceive.hpp"
 #include "artiplan/perception/render.hpp"
@@ -29,6 +31,11 @@ struct Case {
   std::vector<double> absolute;
   int granularity;
 };
+void PrintTo(const Case& c, std::ostream* out) {
+  *out << "absolute";
+  for (double a : c.absolute) *out << ' ' << a;
+  *out << " at " << c.granularity << " degrees";
+}
 
 class ReadBack : public ::testing::TestWithParam<Case> {};
 
@@ -55,7 +62,12 @@ TEST_P(ReadBack, BothModelsReadTheRenderedConfiguration) {
 
 INSTANTIATE_TEST_SUITE_P(Configurations, ReadBack,
                          ::testing::Values(Case{{0, 90, 180}, 90}, Case{{315, 45, 0}, 45}, Case{{330, 30, 120}, 30},
-                                           Case{{0, 0, 90}, 90}));
+                                           Case{{0, 0, 90}, 90}),
+                         [](const ::testing::TestParamInfo<Case>& info) {  // e.g. "a0_90_180_by90"
+                           std::string name = "a";
+                           for (double a : info.param.absolute) name += std::to_string(std::lround(a)) + "_";
+                           return name + "by" + std::to_string(info.param.granularity);
+                         });
 
 TEST(ReadBackConditions, NoiseBlurAndDarkness) {
   RenderOptions render = testing::quick_render(6.0, 11);
