@@ -19,6 +19,7 @@ option(ARTIPLAN_BUILD_TOOLS "Build plan-solve and the benchmark tools" ON)
 option(ARTIPLAN_BUILD_BENCHMARKS "Build the benchmark, experiment and perception-accuracy tools" ON)
 option(ARTIPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ARTIPLAN_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(ARTIPLAN_BATCH_SOURCES "Compile each library's, tool's and test program's files in batches (unity build)" ON)
 
 # Optional robot-side modules: ON by default when their packages are found.
 find_package(OpenCV 4 QUIET COMPONENTS core imgproc imgcodecs calib3d)

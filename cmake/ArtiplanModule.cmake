@@ -1,3 +1,12 @@
+# artiplan_batch_sources(TARGET): with ARTIPLAN_BATCH_SOURCES, TARGET's files compile in batches of eight (CMake's
+# unity build). Most of a file's compile time goes to the standard library, gtest and the third-party headers; a
+# batch parses them once. Files of one target therefore must not define the same name in an anonymous namespace.
+function(artiplan_batch_sources target)
+  if(ARTIPLAN_BATCH_SOURCES)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  endif()
+endfunction()
+
 # artiplan_module(NAME DIRS dir... [DEPENDS target...])
 # One library per module, built from every src/<dir>/*.cpp (globbed, so adding a file needs no CMake edit),
 # exported as artiplan::NAME.
@@ -29,6 +38,7 @@ function(artiplan_module name)
   if(ARG_DEPENDS)
     target_link_libraries(artiplan_${name} PUBLIC ${ARG_DEPENDS})
   endif()
+  artiplan_batch_sources(artiplan_${name})
   install(TARGETS artiplan_${name} EXPORT artiplanTargets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endfunction()

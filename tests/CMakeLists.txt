@@ -1,6 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+
 # artiplan_tests(MODULE [DEPENDS target...]): one gtest binary per module, from tests/<module>/*.cpp.
 function(artiplan_tests module)
   cmake_parse_arguments(ARG "" "" "DEPENDS" ${ARGN})
@@ -20,6 +21,7 @@ function(artiplan_tests module)
   target_compile_definitions(artiplan_${module}_tests PRIVATE
       ARTIPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ARTIPLAN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
       ARTIPLAN_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  artiplan_batch_sources(artiplan_${module}_tests)
   gtest_discover_tests(artiplan_${module}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module})
 endfunction()
 

@@ -30,6 +30,7 @@ function(artiplan_cli target)
   target_link_libraries(${target} PRIVATE ${ARG_LIBS} artiplan::core CLI11::CLI11 nlohmann_json::nlohmann_json)
   target_compile_definitions(${target} PRIVATE ${defs} ARTIPLAN_VERSION="${PROJECT_VERSION}")
   target_compile_options(${target} PRIVATE ${ARTIPLAN_WARNINGS})
+  artiplan_batch_sources(${target})
   install(TARGETS ${target} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endfunction()
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 
@@ -15,12 +16,11 @@ namespace {
 using nlohmann::json;
 using FieldReader = JsonFields;
 
-constexpr double kPi = 3.14159265358979323846;
 double radians(double degrees) {
-  return degrees * kPi / 180.0;
+  return degrees * std::numbers::pi / 180.0;
 }
 double degrees(double radians) {
-  return radians * 180.0 / kPi;
+  return radians * 180.0 / std::numbers::pi;
 }
 
 CameraPose parse_pose(const FieldReader& pose, bool& from_reference_tag, double& reference_tag_size) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <opencv2/imgproc.hpp>
 
 #include "artiplan/perception/tag_pose.hpp"
@@ -11,9 +12,8 @@
 namespace artiplan::perception {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kParams = 11;  // homography g0..g7 (g8 = 1), black, contrast, blur sigma (cells)
-using Normal = cv::Matx<double, kParams, kParams>;
+using NormalMatrix = cv::Matx<double, kParams, kParams>;
 using Vector = cv::Vec<double, kParams>;
 
 // A tag's cells in tag coordinates: units of one cell, origin at the centre, x to the right and y down as drawn.
@@ -56,7 +56,7 @@ struct Profiles {
 
 void cell_profiles(double first_boundary, int cells, double sigma, Profiles& out) {
   const double scale = 1.0 / (std::sqrt(2.0) * sigma);
-  const double density = std::sqrt(2.0 / kPi) / sigma;  // d/du erf(u / (sqrt(2) sigma))
+  const double density = std::sqrt(2.0 / std::numbers::pi) / sigma;  // d/du erf(u / (sqrt(2) sigma))
   double u0 = first_boundary, e0 = std::erf(u0 * scale), g0 = density * std::exp(-u0 * u0 * scale * scale);
   for (int k = 0; k < cells; ++k) {
     const double u1 = u0 + 1, e1 = std::erf(u1 * scale), g1 = density * std::exp(-u1 * u1 * scale * scale);
@@ -117,9 +117,9 @@ cv::Point2d apply(const cv::Matx33d& m, double x, double y) {
 }
 
 // Sum of squared residuals at q and, when asked for, the Gauss–Newton normal equations.
-double evaluate(const std::vector<Sample>& samples, const Pattern& p, const Vector& q, Normal* normal,
+double evaluate(const std::vector<Sample>& samples, const Pattern& p, const Vector& q, NormalMatrix* normal,
                 Vector* gradient) {
-  if (normal) *normal = Normal::zeros(), *gradient = Vector::all(0);
+  if (normal) *normal = NormalMatrix::zeros(), *gradient = Vector::all(0);
   double cost = 0;
   const double black = q[8], contrast = q[9], sigma = q[10];
   for (const Sample& s : samples) {
@@ -150,13 +150,13 @@ bool admissible(const Vector& q) {
 
 // Levenberg–Marquardt with Marquardt's diagonal scaling over the eleven parameters.
 Vector fit(const std::vector<Sample>& samples, const Pattern& p, Vector q, int max_iterations) {
-  Normal normal;
+  NormalMatrix normal;
   Vector gradient;
   double cost = evaluate(samples, p, q, &normal, &gradient), lambda = 1e-3;
   for (int iteration = 0; iteration < max_iterations; ++iteration) {
     bool improved = false;
     for (int attempt = 0; attempt < 10 && !improved; ++attempt) {
-      Normal damped = normal;
+      NormalMatrix damped = normal;
       for (int d = 0; d < kParams; ++d) damped(d, d) *= 1 + lambda;
       Vector step;
       if (!cv::solve(damped, -gradient, step, cv::DECOMP_CHOLESKY)) cv::solve(damped, -gradient, step, cv::DECOMP_SVD);

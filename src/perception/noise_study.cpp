@@ -1,6 +1,7 @@
 #include "artiplan/perception/noise_study.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <stdexcept>
 #include <vector>
@@ -11,8 +12,6 @@
 namespace artiplan::perception {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 // Box–Muller on mt19937_64 (fixed by the standard), so a seed gives the same study everywhere.
 class Normal {
  public:
@@ -20,7 +19,7 @@ class Normal {
   double operator()() {
     const double u1 = (static_cast<double>(engine_() >> 11) + 1.0) / 9007199254740993.0;
     const double u2 = static_cast<double>(engine_() >> 11) / 9007199254740992.0;
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * kPi * u2);
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * std::numbers::pi * u2);
   }
   std::uint64_t raw() { return engine_(); }
 

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -10,19 +11,10 @@
 #include "artiplan/perception/perceive.hpp"
 #include "artiplan/perception/table_frame.hpp"
 #include "artiplan/perception/tag_pose.hpp"
+#include "perception/text_format.hpp"
 
 namespace artiplan::perception {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-std::string fixed(double value, int decimals) {
-  std::ostringstream out;
-  out.setf(std::ios::fixed);
-  out.precision(decimals);
-  out << value;
-  return out.str();
-}
 
 std::string link_name(std::size_t link) {
   return "link l" + std::to_string(link);
@@ -70,7 +62,7 @@ CameraPose find_camera_pose(const std::vector<TagDetection>& detections, const a
 }
 
 articulated::Point2 along(const articulated::Point2& from, double heading_deg, double distance) {
-  const double r = heading_deg * kPi / 180;
+  const double r = heading_deg * std::numbers::pi / 180;
   return {from.x + distance * std::cos(r), from.y + distance * std::sin(r)};
 }
 
@@ -80,9 +72,9 @@ double distance(const articulated::Point2& a, const articulated::Point2& b) {
 
 std::string pixel(const cv::Point2d& p) {
   std::string text = "(";  // built by appending: g++ 12 warns falsely (-Wrestrict) on "literal" + temporary
-  text += fixed(p.x, 0);
+  text += detail::fixed(p.x, 0);
   text += ", ";
-  text += fixed(p.y, 0);
+  text += detail::fixed(p.y, 0);
   text += ") px";
   return text;
 }
@@ -99,9 +91,10 @@ void check_ambiguity(const std::vector<double>& angles, const Discretised& discr
     const double other = articulated::normalize_degrees(nearest + (deviation > 0 ? delta : -delta));
     const std::string what = joints ? "joint j" + std::to_string(i + 1) + " angle" : link_name(i + 1) + " orientation";
     issues.error(IssueKind::ambiguous_angle, links[i].tag_id, i + 1,
-                 what + " " + fixed(angles[i], 1) + " deg is " + fixed(std::abs(deviation), 1) + " deg from " +
-                     fixed(nearest, 0) + " and " + fixed(delta - std::abs(deviation), 1) + " deg from " +
-                     fixed(other, 0) + " (granularity " + std::to_string(delta) + ", tolerance " + fixed(tolerance, 1) +
+                 what + " " + detail::fixed(angles[i], 1) + " deg is " + detail::fixed(std::abs(deviation), 1) +
+                     " deg from " + detail::fixed(nearest, 0) + " and " +
+                     detail::fixed(delta - std::abs(deviation), 1) + " deg from " + detail::fixed(other, 0) +
+                     " (granularity " + std::to_string(delta) + ", tolerance " + detail::fixed(tolerance, 1) +
                      "): ambiguous, not rounded");
   }
 }
@@ -198,19 +191,20 @@ FrameReadings measure_frame(const std::vector<TagDetection>& detections, const a
     reading.absolute_deg = articulated::normalize_degrees(tag.pose.theta_deg - object.object.base.theta_deg);
     if (tag.tilt_deg > options.max_tilt_deg || std::abs(tag.height_m) > options.max_height_m) {
       issues.error(IssueKind::out_of_plane, tag_id, i + 1,
-                   prefix + tag_name + " is out of the table plane: tilted " + fixed(tag.tilt_deg, 1) + " deg (limit " +
-                       fixed(options.max_tilt_deg, 1) + "), " + fixed(tag.height_m * 1000, 0) + " mm from it (limit " +
-                       fixed(options.max_height_m * 1000, 0) + ")");
+                   prefix + tag_name + " is out of the table plane: tilted " + detail::fixed(tag.tilt_deg, 1) +
+                       " deg (limit " + detail::fixed(options.max_tilt_deg, 1) + "), " +
+                       detail::fixed(tag.height_m * 1000, 0) + " mm from it (limit " +
+                       detail::fixed(options.max_height_m * 1000, 0) + ")");
       frame.refused[i] = true;
     }
     if (tag.reprojection_px > options.max_reprojection_px)
       issues.warning(IssueKind::poor_detection, tag_id, i + 1,
-                     prefix + tag_name + ": reprojection error " + fixed(tag.reprojection_px, 2) + " px (limit " +
-                         fixed(options.max_reprojection_px, 2) + ")");
+                     prefix + tag_name + ": reprojection error " + detail::fixed(tag.reprojection_px, 2) +
+                         " px (limit " + detail::fixed(options.max_reprojection_px, 2) + ")");
     if (detection.decision_margin < options.min_decision_margin)
       issues.warning(IssueKind::poor_detection, tag_id, i + 1,
-                     prefix + tag_name + ": decision margin " + fixed(detection.decision_margin, 1) + " (limit " +
-                         fixed(options.min_decision_margin, 1) + ")");
+                     prefix + tag_name + ": decision margin " + detail::fixed(detection.decision_margin, 1) +
+                         " (limit " + detail::fixed(options.min_decision_margin, 1) + ")");
     frame.links[i] = reading;
   }
   return frame;
@@ -248,12 +242,13 @@ LinkReading fuse_link(const std::vector<LinkReading>& readings, const Perception
   }
   if (fused.spread_deg > options.max_frame_spread_deg || spread_m > options.max_frame_spread_m) {
     std::string values;
-    for (const LinkReading& r : readings) values += (values.empty() ? "" : ", ") + fixed(r.absolute_deg, 1);
+    for (const LinkReading& r : readings) values += (values.empty() ? "" : ", ") + detail::fixed(r.absolute_deg, 1);
     issues.error(IssueKind::unstable_link, fused.tag_id, fused.link,
                  link_name(fused.link) + " is unstable over " + std::to_string(readings.size()) +
-                     " frames: orientations " + values + " deg (spread " + fixed(fused.spread_deg, 1) + " deg, limit " +
-                     fixed(options.max_frame_spread_deg, 1) + "), tag moved " + fixed(spread_m * 1000, 0) +
-                     " mm (limit " + fixed(options.max_frame_spread_m * 1000, 0) + "): not fused");
+                     " frames: orientations " + values + " deg (spread " + detail::fixed(fused.spread_deg, 1) +
+                     " deg, limit " + detail::fixed(options.max_frame_spread_deg, 1) + "), tag moved " +
+                     detail::fixed(spread_m * 1000, 0) + " mm (limit " +
+                     detail::fixed(options.max_frame_spread_m * 1000, 0) + "): not fused");
   }
   return fused;
 }
@@ -354,8 +349,9 @@ Perception read_frames(const std::vector<std::vector<TagDetection>>& frames,
       reading.joint_gap_m = distance(reading.joint_upstream, base);
       if (options.max_base_offset_m >= 0 && reading.joint_gap_m > options.max_base_offset_m)
         issues.error(IssueKind::broken_chain, reading.tag_id, 1,
-                     "joint j1 of link l1 is " + fixed(reading.joint_gap_m * 1000, 0) +
-                         " mm from the object's base (limit " + fixed(options.max_base_offset_m * 1000, 0) + " mm)");
+                     "joint j1 of link l1 is " + detail::fixed(reading.joint_gap_m * 1000, 0) +
+                         " mm from the object's base (limit " + detail::fixed(options.max_base_offset_m * 1000, 0) +
+                         " mm)");
       continue;
     }
     if (!readable[i - 1]) continue;
@@ -364,8 +360,8 @@ Perception read_frames(const std::vector<std::vector<TagDetection>>& frames,
       issues.error(IssueKind::broken_chain, reading.tag_id, i + 1,
                    "joint j" + std::to_string(i + 1) + " between link l" + std::to_string(i) + " and link l" +
                        std::to_string(i + 1) + " is broken: the links' ends are " +
-                       fixed(reading.joint_gap_m * 1000, 0) + " mm apart (limit " +
-                       fixed(options.max_joint_gap_m * 1000, 0) + " mm)");
+                       detail::fixed(reading.joint_gap_m * 1000, 0) + " mm apart (limit " +
+                       detail::fixed(options.max_joint_gap_m * 1000, 0) + " mm)");
   }
   issues.throw_if_errors();  // the angles below need every link
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <optional>
@@ -14,8 +15,6 @@
 
 namespace artiplan::perception {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // A tag as a textured square in 3-D: centre, in-plane axes (metres), and its cells including one white cell of
 // paper margin all round (so every family sits on white).
@@ -41,7 +40,7 @@ TexturedSquare textured(const SceneTag& tag, const std::string& family, const Ta
   for (int r = 0; r < info.total_width; ++r)
     for (int c = 0; c < info.total_width; ++c)
       square.texels[static_cast<std::size_t>((r + 1) * square.cells + c + 1)] = bits.at<std::uint8_t>(r, c);
-  const double h = tag.pose.theta_deg * kPi / 180, t = tag.tilt_deg * kPi / 180;
+  const double h = tag.pose.theta_deg * std::numbers::pi / 180, t = tag.tilt_deg * std::numbers::pi / 180;
   square.centre = {tag.pose.x, tag.pose.y, tag.height_m};
   square.axis_x = {std::cos(h), std::sin(h), 0};
   square.axis_up = std::cos(t) * cv::Vec3d(-std::sin(h), std::cos(h), 0) + std::sin(t) * cv::Vec3d(0, 0, 1);
@@ -73,7 +72,7 @@ class Shader {
     const TagFamilyInfo info = tag_family_info(scene.tag_family);
     for (const SceneTag& tag : scene.tags) squares_.push_back(textured(tag, scene.tag_family, info));
     for (const SceneBar& bar : scene.bars) {
-      const double h = bar.heading_deg * kPi / 180;
+      const double h = bar.heading_deg * std::numbers::pi / 180;
       bars_.push_back({bar.start.x, bar.start.y, std::cos(h), std::sin(h), bar.length_m, bar.width_m / 2});
     }
   }
@@ -128,9 +127,9 @@ class GaussianNoise {
     const double u1 = (static_cast<double>(engine_() >> 11) + 1.0) / 9007199254740993.0;  // (0, 1]
     const double u2 = static_cast<double>(engine_() >> 11) / 9007199254740992.0;
     const double r = std::sqrt(-2.0 * std::log(u1));
-    spare_ = r * std::sin(2 * kPi * u2);
+    spare_ = r * std::sin(2 * std::numbers::pi * u2);
     has_spare_ = true;
-    return r * std::cos(2 * kPi * u2);
+    return r * std::cos(2 * std::numbers::pi * u2);
   }
 
  private:
@@ -157,7 +156,7 @@ Scene make_scene(const articulated::ObjectDescription& object, const std::vector
   const std::vector<articulated::Point2> joints = articulated::chain_points(object.object, absolute_deg);
   for (std::size_t i = 0; i < n; ++i) {
     scene.bars.push_back({joints[i], headings[i], object.object.link_lengths[i], paper * 1.25});
-    const double h = headings[i] * kPi / 180, offset = object.tags[i].offset_m;
+    const double h = headings[i] * std::numbers::pi / 180, offset = object.tags[i].offset_m;
     SceneTag tag;
     tag.id = object.tags[i].tag_id;
     tag.size_m = object.tag_size_m;
@@ -174,7 +173,7 @@ Scene make_scene(const articulated::ObjectDescription& object, const std::vector
 }
 
 void add_placed_tags(Scene& scene, const std::vector<PlacedTag>& tags, const articulated::Pose2& where) {
-  const double h = where.theta_deg * kPi / 180, c = std::cos(h), s = std::sin(h);
+  const double h = where.theta_deg * std::numbers::pi / 180, c = std::cos(h), s = std::sin(h);
   for (const PlacedTag& placed : tags) {
     SceneTag tag;
     tag.id = placed.id;

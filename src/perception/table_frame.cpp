@@ -3,28 +3,20 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <numbers>
 #include <opencv2/calib3d.hpp>
 #include <set>
 #include <sstream>
 
 #include "artiplan/perception/errors.hpp"
 #include "artiplan/perception/tag_pose.hpp"
+#include "perception/text_format.hpp"
 
 namespace artiplan::perception {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 double angle_deg(const cv::Vec3d& a, const cv::Vec3d& b) {
-  return std::acos(std::clamp(a.dot(b) / (cv::norm(a) * cv::norm(b)), -1.0, 1.0)) * 180.0 / kPi;
-}
-
-std::string fixed(double value, int decimals) {
-  std::ostringstream out;
-  out.setf(std::ios::fixed);
-  out.precision(decimals);
-  out << value;
-  return out.str();
+  return std::acos(std::clamp(a.dot(b) / (cv::norm(a) * cv::norm(b)), -1.0, 1.0)) * 180.0 / std::numbers::pi;
 }
 
 std::string id_list(const std::vector<int>& ids) {
@@ -117,7 +109,7 @@ class JointFit {
       add(placed_tag_corners(references_[r]), observed_references_[r]);
     for (std::size_t t = 0; t < observed_plane_.size(); ++t) {
       const double* q = p + 6 + 3 * t;
-      add(placed_tag_corners({-1, q[0], q[1], q[2] * 180.0 / kPi, plane_sizes_[t]}), observed_plane_[t]);
+      add(placed_tag_corners({-1, q[0], q[1], q[2] * 180.0 / std::numbers::pi, plane_sizes_[t]}), observed_plane_[t]);
     }
   }
 
@@ -223,7 +215,7 @@ FitResult fit_jointly(const CameraDescription& camera, const CameraPose& start,
     const TablePlaneTag seen = locate_on_table(*e->detection, camera, start, e->size_m);
     p.at<double>(row++) = seen.pose.x;
     p.at<double>(row++) = seen.pose.y;
-    p.at<double>(row++) = seen.pose.theta_deg * kPi / 180.0;
+    p.at<double>(row++) = seen.pose.theta_deg * std::numbers::pi / 180.0;
   }
   const auto fit = std::make_unique<JointFit>(camera, observed_refs, placed, observed_plane, sizes);
   levenberg_marquardt(*fit, p);
@@ -330,7 +322,8 @@ TableFrame estimate_table_frame(const std::vector<TagDetection>& detections, con
   if (rival != nullptr && rival->inliers.size() == best.inliers.size()) {
     error(IssueKind::table_frame_ambiguous, -1,
           "the table plane is ambiguous: tag(s) " + id_list(inlier_ids) + " fit two planes " +
-              fixed(frame.alternative_deg, 0) + " deg apart equally well (" + std::to_string(best.inliers.size()) +
+              detail::fixed(frame.alternative_deg, 0) + " deg apart equally well (" +
+              std::to_string(best.inliers.size()) +
               " tag(s) each); a small tag's pose has two solutions: put more tags in view (the object's, or four "
               "corner tags) or use a larger reference tag");
     throw PerceptionError(issues);
@@ -383,8 +376,8 @@ TableFrame estimate_table_frame(const std::vector<TagDetection>& detections, con
   for (std::size_t r = 0; r < refs.size(); ++r)
     if (fit.reference_rms[r] > options.max_fit_px)
       error(IssueKind::table_frame_inconsistent, refs[r]->id,
-            "reference tag " + std::to_string(refs[r]->id) + " is " + fixed(fit.reference_rms[r], 1) +
-                " px (RMS) from where the other tags put it (limit " + fixed(options.max_fit_px, 1) +
+            "reference tag " + std::to_string(refs[r]->id) + " is " + detail::fixed(fit.reference_rms[r], 1) +
+                " px (RMS) from where the other tags put it (limit " + detail::fixed(options.max_fit_px, 1) +
                 " px): moved from its place, or its size is wrong");
   if (!issues.empty()) throw PerceptionError(issues);
 
@@ -443,16 +436,17 @@ FusedTableFrame fuse_table_frames(const std::vector<TableFrame>& frames, double 
   std::vector<Issue> issues;
   for (std::size_t f = 0; f < fused.frames.size(); ++f) {
     const cv::Matx33d relative = fused.frames[f].pose.rotation * fused.pose.rotation.t();
-    const double angle =
-        std::acos(std::clamp((relative(0, 0) + relative(1, 1) + relative(2, 2) - 1) / 2, -1.0, 1.0)) * 180.0 / kPi;
+    const double angle = std::acos(std::clamp((relative(0, 0) + relative(1, 1) + relative(2, 2) - 1) / 2, -1.0, 1.0)) *
+                         180.0 / std::numbers::pi;
     const double offset = cv::norm(fused.frames[f].pose.centre_in_table() - centre);
     fused.spread_deg = std::max(fused.spread_deg, angle);
     fused.spread_m = std::max(fused.spread_m, offset);
     if (angle > max_spread_deg || offset > max_spread_m)
       issues.push_back(Issue{IssueKind::table_frame_inconsistent, Severity::error, -1, 0,
-                             "image " + std::to_string(f + 1) + " puts the camera " + fixed(angle, 2) + " deg and " +
-                                 fixed(offset * 1000, 1) + " mm from the mean of all images (limits " +
-                                 fixed(max_spread_deg, 2) + " deg, " + fixed(max_spread_m * 1000, 1) +
+                             "image " + std::to_string(f + 1) + " puts the camera " + detail::fixed(angle, 2) +
+                                 " deg and " + detail::fixed(offset * 1000, 1) +
+                                 " mm from the mean of all images (limits " + detail::fixed(max_spread_deg, 2) +
+                                 " deg, " + detail::fixed(max_spread_m * 1000, 1) +
                                  " mm): the camera or the reference tags moved"});
   }
   if (!issues.empty()) throw PerceptionError(issues);

@@ -2,14 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <opencv2/calib3d.hpp>
 #include <stdexcept>
 #include <vector>
 
 namespace artiplan::perception {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // The tag-frame corners in the order the detector reports them.
 std::array<cv::Point3d, 4> tag_object_corners(double size) {
@@ -138,7 +137,7 @@ cv::Vec3d table_normal_in_camera(const TagPose3& pose) {
 }
 
 CameraPose camera_pose_from_placed_tag(const TagPose3& seen, const PlacedTag& placed) {
-  const double t = placed.theta_deg * kPi / 180, c = std::cos(t), s = std::sin(t);
+  const double t = placed.theta_deg * std::numbers::pi / 180, c = std::cos(t), s = std::sin(t);
   const cv::Matx33d table_from_tag(c, s, 0, s, -c, 0, 0, 0, -1);  // columns: tag x, tag y (drawn down), tag z
   CameraPose pose;
   pose.rotation = seen.rotation * table_from_tag.t();
@@ -147,7 +146,7 @@ CameraPose camera_pose_from_placed_tag(const TagPose3& seen, const PlacedTag& pl
 }
 
 std::array<cv::Point3d, 4> placed_tag_corners(const PlacedTag& tag) {
-  const double t = tag.theta_deg * kPi / 180, c = std::cos(t), s = std::sin(t), h = tag.size_m / 2;
+  const double t = tag.theta_deg * std::numbers::pi / 180, c = std::cos(t), s = std::sin(t), h = tag.size_m / 2;
   const double local[4][2] = {{-h, -h}, {h, -h}, {h, h}, {-h, h}};
   std::array<cv::Point3d, 4> corners;
   for (int i = 0; i < 4; ++i)
@@ -186,11 +185,12 @@ TablePlaneTag locate_on_table(const TagDetection& detection, const CameraDescrip
   TablePlaneTag result;
   result.pose.x = (q[0][0] + q[1][0] + q[2][0] + q[3][0]) / 4;
   result.pose.y = (q[0][1] + q[1][1] + q[2][1] + q[3][1]) / 4;
-  result.pose.theta_deg = articulated::normalize_degrees(std::atan2(heading[1], heading[0]) * 180.0 / kPi);
+  result.pose.theta_deg = articulated::normalize_degrees(std::atan2(heading[1], heading[0]) * 180.0 / std::numbers::pi);
   result.edge_m = (cv::norm(q[1] - q[0]) + cv::norm(q[2] - q[1]) + cv::norm(q[3] - q[2]) + cv::norm(q[0] - q[3])) / 4;
 
   // The ideal square of the nominal size at that pose, seen by the camera.
-  const double c = std::cos(result.pose.theta_deg * kPi / 180), s = std::sin(result.pose.theta_deg * kPi / 180);
+  const double c = std::cos(result.pose.theta_deg * std::numbers::pi / 180),
+               s = std::sin(result.pose.theta_deg * std::numbers::pi / 180);
   const double h = tag_size_m / 2;
   const double local[4][2] = {{-h, -h}, {h, -h}, {h, h}, {-h, h}};
   std::array<cv::Point3d, 4> on_table;
@@ -212,7 +212,7 @@ TablePlaneTag locate_on_table(const TagDetection& detection, const CameraDescrip
   cv::Mat singular;
   cv::SVD::compute(cv::Mat(affine), singular, cv::SVD::NO_UV);
   const double large = singular.at<double>(0), small = singular.at<double>(1);
-  result.tilt_deg = large > 0 ? std::acos(std::clamp(small / large, 0.0, 1.0)) * 180.0 / kPi : 90.0;
+  result.tilt_deg = large > 0 ? std::acos(std::clamp(small / large, 0.0, 1.0)) * 180.0 / std::numbers::pi : 90.0;
   const double scale = std::sqrt(std::max(0.0, large * small));
   const double range = cv::norm(cv::Vec3d(result.pose.x, result.pose.y, 0) - centre);
   result.height_m = scale > 0 ? range * (1.0 - 1.0 / scale) : 0.0;

@@ -4,14 +4,14 @@
 #include <chrono>
 #include <cmath>
 
+#include "robot/clock.hpp"
+
 namespace artiplan::robot {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+using detail::Clock;
+using detail::seconds_since;
 
 /// The object's orientations `fraction` of the way through `rotation` from `before`, without wrapping.
 std::vector<double> turned(const std::vector<double>& before, const articulated::Rotation& rotation, double fraction) {

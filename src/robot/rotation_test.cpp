@@ -8,15 +8,14 @@
 #include <stdexcept>
 
 #include "artiplan/robot/motion.hpp"
+#include "robot/clock.hpp"
 
 namespace artiplan::robot {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+using detail::Clock;
+using detail::seconds_since;
 
 long tenths_of_degree(double degrees) {
   return std::lround(articulated::normalize_degrees(degrees) * 10) % 3600;

@@ -1,14 +1,18 @@
 #pragma once
 // Runs plan-solve with arguments and captures its exit code, stdout and stderr (for CLI tests).
+#include <sys/wait.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 
 namespace artiplan::testing {
+
+/// The bundled articulated-object domains and problems.
+inline const std::string kArticulatedDomains = std::string(ARTIPLAN_SOURCE_DIR) + "/domains/articulated/";
 
 struct CommandResult {
   int exit_code = -1;

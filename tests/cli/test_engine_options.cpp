@@ -11,8 +11,9 @@ namespace {
 using artiplan::testing::run_plan_solve;
 using artiplan::testing::slurp;
 
-const std::string kDomains = std::string(ARTIPLAN_SOURCE_DIR) + "/domains/articulated/";
-const std::string kProblem = "'" + kDomains + "conditional-domain.pddl' '" + kDomains + "conditional-3joints-90.pddl'";
+using artiplan::testing::kArticulatedDomains;
+const std::string kProblem =
+    "'" + kArticulatedDomains + "conditional-domain.pddl' '" + kArticulatedDomains + "conditional-3joints-90.pddl'";
 
 nlohmann::json engines_json() {
   const auto r = run_plan_solve("engines --json");

@@ -18,9 +18,9 @@ using artiplan::testing::run_plan_solve;
 using artiplan::testing::slurp;
 namespace fs = std::filesystem;
 
-const std::string kData = std::string(ARTIPLAN_TEST_DATA_DIR) + "/pipeline/";
-const std::string kObject = "--object '" + kData + "three_links.json'";
-const std::string kCamera = "--camera '" + kData + "camera_wide.json'";
+const std::string kPipelineData = std::string(ARTIPLAN_TEST_DATA_DIR) + "/pipeline/";
+const std::string kPipelineObject = "--object '" + kPipelineData + "three_links.json'";
+const std::string kCamera = "--camera '" + kPipelineData + "camera_wide.json'";
 
 class RunCli : public ::testing::Test {
  protected:
@@ -34,15 +34,16 @@ class RunCli : public ::testing::Test {
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
 
   std::string render(const std::string& angles, const std::string& camera = kCamera) {
-    const auto r = run_plan_solve("render " + kObject + " " + camera + " --angles " + angles +
+    const auto r = run_plan_solve("render " + kPipelineObject + " " + camera + " --angles " + angles +
                                   " --noise 2 --seed 5 -o '" + path("start.png") + "'");
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return path("start.png");
   }
   artiplan::testing::CommandResult run(const std::string& image, const std::string& extra,
                                        const std::string& scene = "scene_near.json") {
-    return run_plan_solve("run --image '" + image + "' " + kObject + " " + kCamera + " --scene '" + kData + scene +
-                          "' --model conditional --granularity 90 --out '" + path("out") + "' " + extra);
+    return run_plan_solve("run --image '" + image + "' " + kPipelineObject + " " + kCamera + " --scene '" +
+                          kPipelineData + scene + "' --model conditional --granularity 90 --out '" + path("out") +
+                          "' " + extra);
   }
   /// A failed run leaves at most FAILED.txt with the reason: no plan, targets, log, storyboard or summary.
   void expect_no_success_files() const {
@@ -104,7 +105,7 @@ TEST_F(RunCli, MissingImageIsBadInputAndWritesNothing) {
 }
 
 TEST_F(RunCli, AnImageWithoutTagsIsAPerceptionError) {
-  const std::string blank = render("0,90,180", "--camera '" + kData + "camera_away.json'");
+  const std::string blank = render("0,90,180", "--camera '" + kPipelineData + "camera_away.json'");
   const auto r = run(blank, "--goal-angles 90,0,270");
   EXPECT_EQ(r.exit_code, 7) << r.err;
   EXPECT_NE(r.err.find("not found"), std::string::npos) << r.err;

@@ -13,17 +13,17 @@ namespace {
 using artiplan::testing::run_plan_solve;
 namespace fs = std::filesystem;
 
-const std::string kDomains = std::string(ARTIPLAN_SOURCE_DIR) + "/domains/articulated/";
+using artiplan::testing::kArticulatedDomains;
 
 TEST(SolveCommand, PrintsAPlanAndExitsZero) {
-  const auto r =
-      run_plan_solve("solve '" + kDomains + "conditional-domain.pddl' '" + kDomains + "conditional-3joints-90.pddl'");
+  const auto r = run_plan_solve("solve '" + kArticulatedDomains + "conditional-domain.pddl' '" + kArticulatedDomains +
+                                "conditional-3joints-90.pddl'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("(increase-angle"), std::string::npos) << r.out;
 }
 
 TEST(SolveCommand, JsonReportsThePlanTimesAndTheProcessMemory) {
-  const auto r = run_plan_solve("solve '" + kDomains + "conditional-domain.pddl' '" + kDomains +
+  const auto r = run_plan_solve("solve '" + kArticulatedDomains + "conditional-domain.pddl' '" + kArticulatedDomains +
                                 "conditional-3joints-90.pddl' --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json out = nlohmann::json::parse(r.out);
@@ -43,20 +43,21 @@ TEST(SolveCommand, AnIncompleteEngineGivingUpIsNotCalledUnsolvable) {
       run_plan_solve("generate --model conditional --joints 5 --granularity 90 --seed 1 -o '" + problem.string() + "'")
           .exit_code,
       0);
-  const auto iw =
-      run_plan_solve("solve '" + kDomains + "conditional-domain.pddl' '" + problem.string() + "' --engine iw");
+  const auto iw = run_plan_solve("solve '" + kArticulatedDomains + "conditional-domain.pddl' '" + problem.string() +
+                                 "' --engine iw");
   EXPECT_EQ(iw.exit_code, 10) << iw.out << iw.err;
   EXPECT_NE((iw.out + iw.err).find("not a proof"), std::string::npos) << iw.out << iw.err;
   // A complete engine solves the same problem.
-  const auto bfs =
-      run_plan_solve("solve '" + kDomains + "conditional-domain.pddl' '" + problem.string() + "' --engine bfs");
+  const auto bfs = run_plan_solve("solve '" + kArticulatedDomains + "conditional-domain.pddl' '" + problem.string() +
+                                  "' --engine bfs");
   EXPECT_EQ(bfs.exit_code, 0) << bfs.err;
   fs::remove(problem);
 }
 
 TEST(SolveCommand, WholeTaskSearchesATaskThatSplitsAsOne) {
   // The basic model splits into one part per joint; --whole-task plans for all of them at once.
-  const std::string task = "'" + kDomains + "basic-domain.pddl' '" + kDomains + "basic-3joints-90.pddl'";
+  const std::string task =
+      "'" + kArticulatedDomains + "basic-domain.pddl' '" + kArticulatedDomains + "basic-3joints-90.pddl'";
   const fs::path plan = fs::temp_directory_path() / ("artiplan-whole-task-" + std::to_string(::getpid()) + ".plan");
   const auto parts = run_plan_solve("solve " + task);
   ASSERT_EQ(parts.exit_code, 0) << parts.err;

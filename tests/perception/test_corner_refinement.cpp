@@ -14,15 +14,6 @@
 namespace artiplan::perception {
 namespace {
 
-cv::Point2d projected(const CameraDescription& camera, const cv::Point3d& table_point) {
-  const cv::Vec3d p = camera.pose->to_camera({table_point.x, table_point.y, table_point.z});
-  std::vector<cv::Point2d> out;
-  std::vector<double> coefficients(camera.distortion.begin(), camera.distortion.end());
-  cv::projectPoints(std::vector<cv::Point3d>{{p[0], p[1], p[2]}}, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0),
-                    cv::Mat(camera.camera_matrix()), coefficients, out);
-  return out[0];
-}
-
 // RMS distance of the detections' corners from the true projections of the placed tags.
 double corner_error(const std::vector<TagDetection>& found, const std::vector<PlacedTag>& tags,
                     const CameraDescription& camera) {
@@ -30,7 +21,7 @@ double corner_error(const std::vector<TagDetection>& found, const std::vector<Pl
   for (const TagDetection& d : found) {
     const auto corners =
         placed_tag_corners(*std::find_if(tags.begin(), tags.end(), [&](auto& t) { return t.id == d.id; }));
-    for (int k = 0; k < 4; ++k) sum += std::pow(cv::norm(d.corners[k] - projected(camera, corners[k])), 2);
+    for (int k = 0; k < 4; ++k) sum += std::pow(cv::norm(d.corners[k] - testing::projected(camera, corners[k])), 2);
   }
   return std::sqrt(sum / (4.0 * static_cast<double>(found.size())));
 }

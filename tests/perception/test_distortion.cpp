@@ -19,16 +19,6 @@ CameraDescription distorted_camera(double k1) {
   return camera;
 }
 
-// Where the lens puts a table point, by OpenCV's forward model.
-cv::Point2d projected(const CameraDescription& camera, const cv::Point3d& table_point) {
-  const cv::Vec3d p = camera.pose->to_camera({table_point.x, table_point.y, table_point.z});
-  std::vector<cv::Point2d> out;
-  std::vector<double> coefficients(camera.distortion.begin(), camera.distortion.end());
-  cv::projectPoints(std::vector<cv::Point3d>{{p[0], p[1], p[2]}}, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0),
-                    cv::Mat(camera.camera_matrix()), coefficients, out);
-  return out[0];
-}
-
 class StrongDistortion : public ::testing::TestWithParam<double> {};
 
 TEST_P(StrongDistortion, DetectedCornersAreWhereTheLensPutsThem) {
@@ -42,7 +32,7 @@ TEST_P(StrongDistortion, DetectedCornersAreWhereTheLensPutsThem) {
     const auto corners =
         placed_tag_corners(*std::find_if(tags.begin(), tags.end(), [&](auto& t) { return t.id == d.id; }));
     for (int k = 0; k < 4; ++k)
-      EXPECT_LT(cv::norm(d.corners[k] - projected(camera, corners[k])), 0.4) << "tag " << d.id;
+      EXPECT_LT(cv::norm(d.corners[k] - testing::projected(camera, corners[k])), 0.4) << "tag " << d.id;
     // Undistorting the corners gives the ideal pinhole projection.
     const auto ideal = undistorted_corners(d, camera);
     for (int k = 0; k < 4; ++k) {

@@ -21,14 +21,14 @@
 namespace artiplan::pipeline {
 namespace {
 
-const std::string source = ARTIPLAN_SOURCE_DIR;
-
 struct Robot {
   robot::Scene scene;  // the default: the table frame 0.65 m ahead of Baxter
-  std::vector<robot::Arm> arms = robot::make_arms(robot::RobotModel::from_file(source + "/robots/baxter.urdf"), scene);
-  robot::CollisionGeometry geometry = robot::load_collision_geometry(source + "/robots/baxter_collision.json");
-  pddl::Domain domain =
-      pddl::load_domain(source + "/domains/" + articulated::domain_path(articulated::Model::conditional));
+  std::vector<robot::Arm> arms =
+      robot::make_arms(robot::RobotModel::from_file(std::string(ARTIPLAN_SOURCE_DIR) + "/robots/baxter.urdf"), scene);
+  robot::CollisionGeometry geometry =
+      robot::load_collision_geometry(std::string(ARTIPLAN_SOURCE_DIR) + "/robots/baxter_collision.json");
+  pddl::Domain domain = pddl::load_domain(std::string(ARTIPLAN_SOURCE_DIR) + "/domains/" +
+                                          articulated::domain_path(articulated::Model::conditional));
 };
 const Robot& baxter() {
   static const Robot robot;

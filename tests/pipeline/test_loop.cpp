@@ -19,17 +19,18 @@
 namespace artiplan::pipeline {
 namespace {
 
-const std::string source = ARTIPLAN_SOURCE_DIR;
-
 LoopConfig three_link_config(articulated::Model model) {
   LoopConfig config;
-  config.object = articulated::load_object_description(source + "/tests/data/pipeline/three_links.json");
-  config.camera = perception::load_camera_description(source + "/tests/data/pipeline/camera_wide.json");
+  config.object =
+      articulated::load_object_description(std::string(ARTIPLAN_SOURCE_DIR) + "/tests/data/pipeline/three_links.json");
+  config.camera =
+      perception::load_camera_description(std::string(ARTIPLAN_SOURCE_DIR) + "/tests/data/pipeline/camera_wide.json");
   config.perception.model = model;
   config.perception.granularity_deg = 90;
   config.scene.table.x = 0.5;  // the object close in front of the robot, well inside both arms' reach
-  config.arms = robot::make_arms(robot::RobotModel::from_file(source + "/robots/baxter.urdf"), config.scene);
-  config.domains_directory = source + "/domains";
+  config.arms = robot::make_arms(robot::RobotModel::from_file(std::string(ARTIPLAN_SOURCE_DIR) + "/robots/baxter.urdf"),
+                                 config.scene);
+  config.domains_directory = std::string(ARTIPLAN_SOURCE_DIR) + "/domains";
   config.search.limits.time_seconds = 20;
   return config;
 }
@@ -153,7 +154,8 @@ TEST(Loop, AnObjectOutOfTheArmsReachIsReportedAsUnreachable) {
   LoopConfig config = three_link_config(articulated::Model::conditional);
   config.goal_steps = {1, 0, 3};
   config.scene.table.x = 3.0;  // the table three metres away
-  config.arms = robot::make_arms(robot::RobotModel::from_file(source + "/robots/baxter.urdf"), config.scene);
+  config.arms = robot::make_arms(robot::RobotModel::from_file(std::string(ARTIPLAN_SOURCE_DIR) + "/robots/baxter.urdf"),
+                                 config.scene);
   SimulatedExecutor executor(config.object, config.camera, {0, 90, 180});
   try {
     run_loop(config, executor);
@@ -188,7 +190,7 @@ TEST(Collision, CrossingAndFoldedLinksCollideAStraightChainDoesNot) {
 
 TEST(Storyboard, DrawsOnePanelPerStepAndTheEnd) {
   const articulated::ObjectDescription object =
-      articulated::load_object_description(source + "/tests/data/pipeline/three_links.json");
+      articulated::load_object_description(std::string(ARTIPLAN_SOURCE_DIR) + "/tests/data/pipeline/three_links.json");
   std::vector<articulated::DecodedStep> steps(2);
   steps[0].rotation = {2, +1, 90};
   steps[0].absolute_after = {0, 90, 90};

@@ -15,7 +15,9 @@ struct LoadedTask {
   pddl::Problem problem;
 };
 
-inline std::string data_file(const std::string& name) { return std::string(ARTIPLAN_TEST_DATA_DIR) + "/plan/" + name; }
+inline std::string data_file(const std::string& name) {
+  return std::string(ARTIPLAN_TEST_DATA_DIR) + "/plan/" + name;
+}
 inline std::string bundled_domain_file(const std::string& name) {
   return std::string(ARTIPLAN_SOURCE_DIR) + "/domains/" + name;
 }
@@ -36,6 +38,11 @@ inline LoadedTask load_task(const std::string& domain_text, const std::string& p
   std::optional<pddl::Problem> problem = pddl::parse_problem(problem_text, "<problem>", *domain, diagnostics);
   if (!problem) throw std::runtime_error(diagnostics.format());
   return {std::move(*domain), std::move(*problem)};
+}
+
+/// The blocksworld fixture of tests/data/plan.
+inline LoadedTask blocksworld() {
+  return load_task_files(data_file("blocksworld-domain.pddl"), data_file("blocksworld-problem.pddl"));
 }
 
 inline Plan plan_of(const std::string& text) {

@@ -8,7 +8,7 @@
 namespace artiplan::plan {
 namespace {
 
-const char* const domain_text = R"(
+const char* const adl_domain_text = R"(
 (define (domain adl)
   (:requirements :adl)
   (:types room door - object key card - pass)
@@ -38,7 +38,7 @@ const char* const domain_text = R"(
     :effect (alarm)))
 )";
 
-const char* const problem_text = R"(
+const char* const adl_problem_text = R"(
 (define (problem adl-1)
   (:domain adl)
   (:objects hall kitchen cellar - room d1 d2 - door k1 - key c1 - card)
@@ -46,10 +46,13 @@ const char* const problem_text = R"(
   (:goal (and (at cellar) (exists (?r - room) (and (visited ?r) (not (at ?r)))))))
 )";
 
-testing::LoadedTask task() { return testing::load_task(domain_text, problem_text); }
+testing::LoadedTask task() {
+  return testing::load_task(adl_domain_text, adl_problem_text);
+}
 
 TEST(AdlConditions, ValidPlanThroughExistsOrAndEither) {
-  const ValidationResult r = testing::validate_text(task(), "(take k1)\n(take c1)\n(walk d1 hall kitchen)\n(walk d2 kitchen cellar)\n");
+  const ValidationResult r =
+      testing::validate_text(task(), "(take k1)\n(take c1)\n(walk d1 hall kitchen)\n(walk d2 kitchen cellar)\n");
   EXPECT_TRUE(r.valid) << r.summary();
 }
 
@@ -81,8 +84,8 @@ TEST(AdlConditions, ForallWithImplicationSkipsWhatTheAntecedentExcludes) {
 }
 
 TEST(AdlConditions, DisjunctionIsPrintedWhole) {
-  const ValidationResult r =
-      testing::validate_text(task(), "(take k1)\n(walk d1 hall kitchen)\n(take c1)\n(trip)\n(walk d2 kitchen cellar)\n");
+  const ValidationResult r = testing::validate_text(
+      task(), "(take k1)\n(walk d1 hall kitchen)\n(take c1)\n(trip)\n(walk d2 kitchen cellar)\n");
   EXPECT_EQ(r.failure, Failure::precondition_false);
   EXPECT_EQ(r.failed_step, 5U);
   EXPECT_EQ(r.failed_condition, "(or (not (alarm)) (have master))");

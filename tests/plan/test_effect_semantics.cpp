@@ -11,7 +11,7 @@ namespace {
 using Atoms = std::vector<std::string>;
 
 // One action per edge case; each test runs one step and looks at the state after it.
-const char* const domain_text = R"(
+const char* const effects_domain_text = R"(
 (define (domain effects)
   (:requirements :adl)
   (:types item - object box - item ghost)
@@ -46,7 +46,7 @@ const char* const domain_text = R"(
     :effect (when (not (marked ?x)) (marked ?x))))
 )";
 
-const char* const problem_text = R"(
+const char* const effects_problem_text = R"(
 (define (problem effects-1)
   (:domain effects)
   (:objects a b - item bx1 bx2 - box)
@@ -55,9 +55,9 @@ const char* const problem_text = R"(
 )";
 
 Atoms after(const std::string& plan_text, const std::string& extra_init = "") {
-  std::string problem = problem_text;
+  std::string problem = effects_problem_text;
   if (!extra_init.empty()) problem.replace(problem.find("(:init") + 6, 0, " " + extra_init);
-  const testing::LoadedTask task = testing::load_task(domain_text, problem);
+  const testing::LoadedTask task = testing::load_task(effects_domain_text, problem);
   ValidationOptions options;
   options.keep_trace = true;
   const ValidationResult r = testing::validate_text(task, plan_text, options);

@@ -7,13 +7,8 @@
 namespace artiplan::plan {
 namespace {
 
-testing::LoadedTask blocksworld() {
-  return testing::load_task_files(testing::data_file("blocksworld-domain.pddl"),
-                                  testing::data_file("blocksworld-problem.pddl"));
-}
-
 TEST(PlanExecutor, FailedStepLeavesTheStateUnchangedAndResetRestarts) {
-  const testing::LoadedTask task = blocksworld();
+  const testing::LoadedTask task = testing::blocksworld();
   PlanExecutor executor(task.domain, task.problem);
   ASSERT_TRUE(executor.ok()) << executor.error();
   const StateSnapshot initial = executor.state();
@@ -32,7 +27,7 @@ TEST(PlanExecutor, FailedStepLeavesTheStateUnchangedAndResetRestarts) {
 }
 
 TEST(PlanExecutor, FreeVariableMakesTheTaskInvalid) {
-  testing::LoadedTask task = blocksworld();
+  testing::LoadedTask task = testing::blocksworld();
   task.domain.actions[0].precondition.children[0].atom.arguments[0].name = "?nowhere";
   const ValidationResult r = validate(task.domain, task.problem, {});
   EXPECT_EQ(r.failure, Failure::invalid_task);
@@ -41,7 +36,7 @@ TEST(PlanExecutor, FreeVariableMakesTheTaskInvalid) {
 }
 
 TEST(PlanExecutor, UnknownConstantMakesTheTaskInvalid) {
-  testing::LoadedTask task = blocksworld();
+  testing::LoadedTask task = testing::blocksworld();
   task.problem.goal.children[0].atom.arguments[1].name = "zz";
   const ValidationResult r = validate(task.domain, task.problem, {});
   EXPECT_EQ(r.failure, Failure::invalid_task);
@@ -49,8 +44,8 @@ TEST(PlanExecutor, UnknownConstantMakesTheTaskInvalid) {
 }
 
 TEST(PlanExecutor, NegativeCycleOfDerivedPredicatesIsRefused) {
-  testing::LoadedTask task = testing::load_task_files(testing::data_file("derived-domain.pddl"),
-                                                      testing::data_file("derived-problem.pddl"));
+  testing::LoadedTask task =
+      testing::load_task_files(testing::data_file("derived-domain.pddl"), testing::data_file("derived-problem.pddl"));
   // Make `covered` depend on `free`, which is its own negation.
   pddl::DerivedPredicate& covered = task.domain.derived_predicates[1];
   covered.body.children[0].atom.predicate = "free";

@@ -12,13 +12,10 @@ using testing::data_file;
 using testing::load_task_files;
 using testing::validate_text;
 
-testing::LoadedTask blocksworld() {
-  return load_task_files(data_file("blocksworld-domain.pddl"), data_file("blocksworld-problem.pddl"));
-}
-
 TEST(ValidatorBlocksworld, AcceptsTheFixturePlan) {
-  const testing::LoadedTask task = blocksworld();
-  const ValidationResult result = validate(task.domain, task.problem, testing::plan_file(data_file("blocksworld-plan.txt")));
+  const testing::LoadedTask task = testing::blocksworld();
+  const ValidationResult result =
+      validate(task.domain, task.problem, testing::plan_file(data_file("blocksworld-plan.txt")));
   EXPECT_TRUE(result.valid) << result.summary();
   EXPECT_EQ(result.failure, Failure::none);
   EXPECT_EQ(result.length, 6U);
@@ -29,7 +26,7 @@ TEST(ValidatorBlocksworld, AcceptsTheFixturePlan) {
 }
 
 TEST(ValidatorBlocksworld, UnknownAction) {
-  const ValidationResult r = validate_text(blocksworld(), "(unstack c a)\n(drop c)\n");
+  const ValidationResult r = validate_text(testing::blocksworld(), "(unstack c a)\n(drop c)\n");
   EXPECT_FALSE(r.valid);
   EXPECT_EQ(r.failure, Failure::unknown_action);
   EXPECT_EQ(r.failed_step, 2U);
@@ -39,14 +36,14 @@ TEST(ValidatorBlocksworld, UnknownAction) {
 }
 
 TEST(ValidatorBlocksworld, WrongNumberOfArguments) {
-  const ValidationResult r = validate_text(blocksworld(), "(unstack c)\n");
+  const ValidationResult r = validate_text(testing::blocksworld(), "(unstack c)\n");
   EXPECT_EQ(r.failure, Failure::wrong_arity);
   EXPECT_EQ(r.failed_step, 1U);
   EXPECT_NE(r.reason.find("unstack takes 2 arguments (?x - block ?y - block), not 1"), std::string::npos) << r.reason;
 }
 
 TEST(ValidatorBlocksworld, UnknownObject) {
-  const ValidationResult r = validate_text(blocksworld(), "(unstack c a)\n(put-down z)\n");
+  const ValidationResult r = validate_text(testing::blocksworld(), "(unstack c a)\n(put-down z)\n");
   EXPECT_EQ(r.failure, Failure::unknown_object);
   EXPECT_EQ(r.failed_step, 2U);
   EXPECT_NE(r.reason.find("argument 1 (?x): unknown object z"), std::string::npos) << r.reason;
@@ -54,7 +51,7 @@ TEST(ValidatorBlocksworld, UnknownObject) {
 
 TEST(ValidatorBlocksworld, FalsePreconditionIsPrintedGround) {
   // b is clear and on the table, but the hand holds c after the first step.
-  const ValidationResult r = validate_text(blocksworld(), "(unstack c a)\n(pick-up b)\n");
+  const ValidationResult r = validate_text(testing::blocksworld(), "(unstack c a)\n(pick-up b)\n");
   EXPECT_EQ(r.failure, Failure::precondition_false);
   EXPECT_EQ(r.failed_step, 2U);
   EXPECT_EQ(r.failed_condition, "(handempty)");
@@ -63,13 +60,14 @@ TEST(ValidatorBlocksworld, FalsePreconditionIsPrintedGround) {
 }
 
 TEST(ValidatorBlocksworld, FirstFalseConjunctIsReported) {
-  const ValidationResult r = validate_text(blocksworld(), "(pick-up a)\n");
+  const ValidationResult r = validate_text(testing::blocksworld(), "(pick-up a)\n");
   EXPECT_EQ(r.failure, Failure::precondition_false);
   EXPECT_EQ(r.failed_condition, "(clear a)");
 }
 
 TEST(ValidatorBlocksworld, UnmetGoal) {
-  const ValidationResult r = validate_text(blocksworld(), "(unstack c a)\n(put-down c)\n(pick-up b)\n(stack b c)\n");
+  const ValidationResult r =
+      validate_text(testing::blocksworld(), "(unstack c a)\n(put-down c)\n(pick-up b)\n(stack b c)\n");
   EXPECT_FALSE(r.valid);
   EXPECT_EQ(r.failure, Failure::goal_unmet);
   EXPECT_EQ(r.failed_step, 0U);
@@ -79,7 +77,7 @@ TEST(ValidatorBlocksworld, UnmetGoal) {
 }
 
 TEST(ValidatorBlocksworld, EmptyPlanChecksTheGoalOnTheInitialState) {
-  const ValidationResult r = validate_text(blocksworld(), "");
+  const ValidationResult r = validate_text(testing::blocksworld(), "");
   EXPECT_EQ(r.failure, Failure::goal_unmet);
   EXPECT_EQ(r.length, 0U);
 }
@@ -87,7 +85,7 @@ TEST(ValidatorBlocksworld, EmptyPlanChecksTheGoalOnTheInitialState) {
 TEST(ValidatorBlocksworld, TraceHoldsEveryState) {
   ValidationOptions options;
   options.keep_trace = true;
-  const ValidationResult r = validate_text(blocksworld(), "(unstack c a)\n(put-down c)\n", options);
+  const ValidationResult r = validate_text(testing::blocksworld(), "(unstack c a)\n(put-down c)\n", options);
   ASSERT_EQ(r.states.size(), 3U);
   EXPECT_EQ(r.states[0].atoms, (std::vector<std::string>{"(clear b)", "(clear c)", "(handempty)", "(on c a)",
                                                          "(ontable a)", "(ontable b)"}));
@@ -103,7 +101,8 @@ TEST(ValidatorBriefcase, ConditionalEffectsMoveWhatIsInside) {
       load_task_files(data_file("briefcase-domain.pddl"), data_file("briefcase-problem.pddl"));
   ValidationOptions options;
   options.keep_trace = true;
-  const ValidationResult r = validate(task.domain, task.problem, testing::plan_file(data_file("briefcase-plan.txt")), options);
+  const ValidationResult r =
+      validate(task.domain, task.problem, testing::plan_file(data_file("briefcase-plan.txt")), options);
   EXPECT_TRUE(r.valid) << r.summary();
   ASSERT_EQ(r.states.size(), 4U);
   EXPECT_EQ(r.states[2].atoms, (std::vector<std::string>{"(at dictionary office)", "(at paycheck home)",
@@ -139,7 +138,8 @@ TEST(ValidatorDerived, StratifiedDerivedPredicatesOnEveryState) {
   const testing::LoadedTask task = load_task_files(data_file("derived-domain.pddl"), data_file("derived-problem.pddl"));
   ValidationOptions options;
   options.keep_trace = true;
-  const ValidationResult r = validate(task.domain, task.problem, testing::plan_file(data_file("derived-plan.txt")), options);
+  const ValidationResult r =
+      validate(task.domain, task.problem, testing::plan_file(data_file("derived-plan.txt")), options);
   EXPECT_TRUE(r.valid) << r.summary();
   ASSERT_EQ(r.states.size(), 4U);
   EXPECT_EQ(r.states[0].derived, (std::vector<std::string>{"(above b a)", "(above c a)", "(above c b)", "(covered a)",

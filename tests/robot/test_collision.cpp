@@ -13,7 +13,7 @@ std::string geometry_path() {
   return std::string(ARTIPLAN_SOURCE_DIR) + "/robots/baxter_collision.json";
 }
 
-struct Fixture {
+struct CollisionFixture {
   Scene scene;
   std::vector<Arm> arms = make_arms(testing::baxter(), scene);
   CollisionGeometry geometry = load_collision_geometry(geometry_path());
@@ -30,7 +30,7 @@ struct Fixture {
 };
 
 TEST(Collision, GeometryFileMatchesTheScenesJaws) {
-  const Fixture f;
+  const CollisionFixture f;
   EXPECT_EQ(f.geometry.robot, "baxter");
   // The pad gap implied by the fingertip shapes (inner face = centre − half thickness, open adds the travel)
   // is the jaw range the scene uses for the grasp check.
@@ -65,14 +65,14 @@ TEST(Collision, BadGeometryIsALocatedError) {
       error_of(R"({"format": "artiplan-collision", "version": 1, "arm": [], "colour": 1})").find("colour: unknown"),
       std::string::npos);
   // A frame that is not on the chain is found when the checker is built.
-  Fixture f;
+  CollisionFixture f;
   CollisionGeometry bad = f.geometry;
   bad.arm.front().frame = "elbow";
   EXPECT_THROW(CollisionChecker(bad, f.arms, f.scene, f.object), RobotModelError);
 }
 
 TEST(Collision, StartPoseIsFreeAndEachPairClassIsChecked) {
-  Fixture f;
+  CollisionFixture f;
   EXPECT_FALSE(f.checker.check(f.at_start()));
 
   // Arm–arm: both grippers at the same spot above the table.
@@ -102,7 +102,7 @@ TEST(Collision, StartPoseIsFreeAndEachPairClassIsChecked) {
 }
 
 TEST(Collision, OnlyTheFingersClosedOnTheGraspedLinkAreExempt) {
-  Fixture f;
+  CollisionFixture f;
   WorldState state = f.at_start();
   // Along l2 (heading 90° in the base frame too), at grasp height: the jaws close on the link.
   const Eigen::Vector3d l2_middle(f.scene.table.x - 0.1, 0.0, f.scene.table.z + f.scene.grasp.height);
@@ -123,7 +123,7 @@ TEST(Collision, OnlyTheFingersClosedOnTheGraspedLinkAreExempt) {
 }
 
 TEST(Collision, SegmentsAreSampledFinelyEnoughToFindAContactBetweenFreeEnds) {
-  Fixture f;
+  CollisionFixture f;
   // The left gripper sweeps from one side of l2 to the other at grasp height, both ends clear of the link.
   WorldState from = f.at_start(), to = f.at_start();
   const double z = f.scene.table.z + f.scene.grasp.height;
@@ -150,7 +150,7 @@ namespace {
 TEST(Collision, SelfCollisionWithinOneArmIsFoundAndTheNamedPosesAreFree) {
   // The SRDF's non-adjacent pairs of one arm are checked: among configurations spread over the limits some fold
   // the arm onto itself (the other arm parked, out of reach of it), while the untuck and neutral poses are free.
-  Fixture f;
+  CollisionFixture f;
   EXPECT_EQ(f.geometry.self_enabled.size(), 35u);
   const WorldState free{{{f.arms[0].park, false, 0}, {f.arms[1].park, false, 0}}, {0, 0, 0}};
   EXPECT_FALSE(f.checker.check(free));
@@ -166,7 +166,7 @@ TEST(Collision, SelfCollisionWithinOneArmIsFoundAndTheNamedPosesAreFree) {
 }
 
 TEST(Collision, ASelfPairNamingAnUnknownShapeIsAnError) {
-  Fixture f;
+  CollisionFixture f;
   CollisionGeometry geometry = f.geometry;
   geometry.self_enabled.emplace_back("hand", "elbow_pad");
   EXPECT_THROW(CollisionChecker(geometry, f.arms, f.scene, f.object), RobotModelError);

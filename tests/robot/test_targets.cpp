@@ -43,7 +43,7 @@ double yaw_difference(double a_deg, double b_deg) {
   return std::min(d, 180.0 - d);
 }
 
-struct Fixture {
+struct TargetsFixture {
   Scene scene;
   std::vector<Arm> arms = make_arms(testing::baxter(), scene);
   articulated::ArticulatedObject object{{0.12, 0.12, 0.12, 0.12, 0.12, 0.12, 0.12}, {0.0, -0.3, 90}};
@@ -75,7 +75,7 @@ void expect_pose_is_fk(const KinematicChain& chain, const GripperPose& pose, con
 }
 
 TEST(Targets, SevenLinkPlanGraspsMidpointsAndArcsEndWhereTheLinkEndsUp) {
-  const Fixture f;
+  const TargetsFixture f;
   const std::vector<articulated::Rotation> rotations = {{4, 1, 90}, {7, -1, 90}, {2, -1, 90}, {1, 1, 90},
                                                         {6, 1, 90}, {3, -1, 90}, {5, 1, 90}};
   const auto steps = f.steps(rotations);
@@ -155,7 +155,7 @@ TEST(Targets, SevenLinkPlanGraspsMidpointsAndArcsEndWhereTheLinkEndsUp) {
 }
 
 TEST(Targets, ArcStepsAreSmall) {
-  const Fixture f;
+  const TargetsFixture f;
   const TargetsResult result = plan_targets(f.arms, f.scene, f.object, f.initial, f.steps({{4, 1, 90}}));
   ASSERT_TRUE(result.feasible());
   const auto& waypoints = result.steps[0].rotating.waypoints;
@@ -172,7 +172,7 @@ TEST(Targets, ArcStepsAreSmall) {
 TEST(Targets, TheArmThatCanReachRotates) {
   // Far to the robot's left only the left arm gets to the object; turning j1 needs no holder, so the right
   // arm waits at its park pose, out of the way.
-  Fixture f;
+  TargetsFixture f;
   f.scene.object_base = articulated::Pose2{-0.05, 0.55, 0};
   const TargetsResult result = plan_targets(f.arms, f.scene, f.object, f.initial, f.steps({{1, 1, 30}}));
   ASSERT_TRUE(result.feasible()) << result.infeasible.front().describe();
@@ -186,7 +186,7 @@ TEST(Targets, TheArmThatCanReachRotates) {
 TEST(Targets, ConsecutiveStepsStartWhereThePreviousEnded) {
   // Each step's joint motion is counted from where the previous step left both arms (the holder at its hold,
   // the rotator at its retreat), so that is where its IK was seeded.
-  const Fixture f;
+  const TargetsFixture f;
   const TargetsResult result =
       plan_targets(f.arms, f.scene, f.object, f.initial, f.steps({{5, 1, 90}, {6, -1, 90}, {3, 1, 90}}));
   ASSERT_TRUE(result.feasible());
@@ -210,7 +210,7 @@ TEST(Targets, ConsecutiveStepsStartWhereThePreviousEnded) {
 }
 
 TEST(Targets, UnreachableSceneIsReportedWithArmPoseAndReason) {
-  Fixture f;
+  TargetsFixture f;
   f.scene.table.x = 1.6;  // the object is beyond either arm's reach
   const auto steps = f.steps({{4, 1, 90}, {2, -1, 90}});
   const TargetsResult first_only = plan_targets(f.arms, f.scene, f.object, f.initial, steps);
@@ -236,7 +236,7 @@ TEST(Targets, UnreachableSceneIsReportedWithArmPoseAndReason) {
 }
 
 TEST(Targets, StepsThatDoNotFitTheObjectAreRejected) {
-  const Fixture f;
+  const TargetsFixture f;
   auto steps = f.steps({{2, 1, 90}});
   steps[0].rotation.joint = 9;
   EXPECT_THROW((void)plan_targets(f.arms, f.scene, f.object, f.initial, steps), std::invalid_argument);

@@ -24,7 +24,9 @@ class ReferenceModel {
  public:
   explicit ReferenceModel(const task::Task& task) : task_(task) {}
 
-  [[nodiscard]] bool holds(const FactSet& s, const task::Literal& l) const { return s.count(l.fact) == (l.positive ? 1U : 0U); }
+  [[nodiscard]] bool holds(const FactSet& s, const task::Literal& l) const {
+    return s.count(l.fact) == (l.positive ? 1U : 0U);
+  }
   [[nodiscard]] bool holds(const FactSet& s, std::span<const task::Literal> ls) const {
     return std::all_of(ls.begin(), ls.end(), [&](const task::Literal& l) { return holds(s, l); });
   }
@@ -87,7 +89,9 @@ inline bool plan_reaches_goal(const task::Task& task, const std::vector<task::Op
   return model.is_goal(s);
 }
 
-inline std::string source_path(const std::string& relative) { return std::string(ARTIPLAN_SOURCE_DIR) + "/" + relative; }
+inline std::string source_path(const std::string& relative) {
+  return std::string(ARTIPLAN_SOURCE_DIR) + "/" + relative;
+}
 
 /// A parsed and grounded PDDL task.
 struct LoadedTask {
@@ -129,5 +133,9 @@ inline std::string slurp_for_test(const std::string& path) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+/// The bundled conditional model's domain text.
+inline std::string conditional_domain_text() {
+  return slurp_for_test(source_path("domains/articulated/conditional-domain.pddl"));
 }
 }  // namespace artiplan::testing

@@ -25,10 +25,6 @@ using task::TaskBuilder;
 
 constexpr std::int64_t unreachable = std::numeric_limits<std::int64_t>::max();
 
-std::string conditional_domain() {
-  return testing::slurp_for_test(testing::source_path("domains/articulated/conditional-domain.pddl"));
-}
-
 SearchResult solve_with(const Task& task, const std::string& engine) {
   SearchOptions options;
   options.engine = engine;
@@ -37,7 +33,7 @@ SearchResult solve_with(const Task& task, const std::string& engine) {
 }
 
 TEST(OptimalScp, ConditionalModelMatchesClosedFormAndBreadthFirst) {
-  const std::string domain = conditional_domain();
+  const std::string domain = testing::conditional_domain_text();
   int checked = 0;
   for (const auto& [joints, granularity] :
        std::vector<std::pair<std::size_t, int>>{{2, 90}, {3, 90}, {3, 60}, {4, 90}}) {
@@ -62,7 +58,7 @@ TEST(OptimalScp, ConditionalModelMatchesClosedFormAndBreadthFirst) {
 TEST(OptimalScp, ExactOnTheConditionalModelAndFewExpansions) {
   // The pairs of neighbouring joints, visited base first, see every joint's relative angle: the estimate at the
   // initial state is the optimum, and A* expands little more than the plan's states.
-  const std::string domain = conditional_domain();
+  const std::string domain = testing::conditional_domain_text();
   for (unsigned seed = 1; seed <= 3; ++seed) {
     const auto problem = testing::random_articulated_problem(true, 8, 30, seed);
     const testing::LoadedTask loaded = testing::load_task_strings(domain, problem.text);
@@ -330,7 +326,7 @@ TEST(OptimalScp, DerivedVariablesStayOutOfThePatterns) {
 
 TEST(OptimalScp, ReportsTheTimeLimitWhileBuilding) {
   const auto problem = testing::random_articulated_problem(true, 6, 30, 1);
-  const testing::LoadedTask loaded = testing::load_task_strings(conditional_domain(), problem.text);
+  const testing::LoadedTask loaded = testing::load_task_strings(testing::conditional_domain_text(), problem.text);
   SearchOptions options;
   options.engine = "astar-scp";
   options.limits.time_seconds = 1e-9;

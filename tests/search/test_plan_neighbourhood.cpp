@@ -27,10 +27,6 @@ struct Harness {
   detail::SearchContext context;
 };
 
-std::string conditional_domain() {
-  return testing::slurp_for_test(testing::source_path("domains/articulated/conditional-domain.pddl"));
-}
-
 /// An operator applicable in the initial state and one that undoes it (found on the reference model).
 std::vector<task::OperatorId> there_and_back(const task::Task& task) {
   const testing::ReferenceModel model(task);
@@ -45,7 +41,7 @@ std::vector<task::OperatorId> there_and_back(const task::Task& task) {
 
 TEST(PlanNeighbourhood, CutsOutADetour) {
   const testing::ArticulatedProblem problem = testing::articulated_problem(true, {0, 1, 3, 2}, {2, 0, 1, 3}, 90);
-  const testing::LoadedTask loaded = testing::load_task_strings(conditional_domain(), problem.text);
+  const testing::LoadedTask loaded = testing::load_task_strings(testing::conditional_domain_text(), problem.text);
   SearchOptions bfs;
   bfs.engine = "bfs";
   const SearchResult optimal = solve(loaded.task, bfs);
@@ -105,7 +101,7 @@ TEST(PlanNeighbourhood, ImprovesCostNotLength) {
 
 TEST(PlanNeighbourhood, ABudgetTooSmallForOneRoundKeepsThePlan) {
   const testing::ArticulatedProblem problem = testing::articulated_problem(true, {0, 1, 3, 2}, {2, 0, 1, 3}, 90);
-  const testing::LoadedTask loaded = testing::load_task_strings(conditional_domain(), problem.text);
+  const testing::LoadedTask loaded = testing::load_task_strings(testing::conditional_domain_text(), problem.text);
   SearchOptions bfs;
   bfs.engine = "bfs";
   const SearchResult optimal = solve(loaded.task, bfs);

@@ -15,10 +15,6 @@
 namespace artiplan::search {
 namespace {
 
-std::string conditional_domain() {
-  return testing::slurp_for_test(testing::source_path("domains/articulated/conditional-domain.pddl"));
-}
-
 /// 50 joints at 90° in the conditional model (39 200 conditional effects), from straight to a random shape.
 testing::ArticulatedProblem large_conditional_problem() {
   std::vector<int> initial(50, 0), goal(50);
@@ -28,7 +24,7 @@ testing::ArticulatedProblem large_conditional_problem() {
 
 const testing::LoadedTask& large_task() {
   static const testing::LoadedTask loaded =
-      testing::load_task_strings(conditional_domain(), large_conditional_problem().text);
+      testing::load_task_strings(testing::conditional_domain_text(), large_conditional_problem().text);
   return loaded;
 }
 
@@ -100,7 +96,7 @@ TEST(TimeLimit, ATinyLimitStopsBeforeTheFirstExpansion) {
 }
 
 TEST(TimeLimit, GroundingStopsWhenAsked) {
-  const pddl::Domain domain = pddl::load_domain_string(conditional_domain());
+  const pddl::Domain domain = pddl::load_domain_string(testing::conditional_domain_text());
   const pddl::Problem problem = pddl::load_problem_string(large_conditional_problem().text, domain);
   task::GroundingOptions options;
   options.stop = [] { return true; };
