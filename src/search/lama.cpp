@@ -79,7 +79,7 @@ void LamaSearch::expand(StateId state) {
   preferred_.clear();
   if (config_.preferred_operators) {
     for (std::uint32_t op : ff_.preferred_operators()) preferred_.push_back(op);
-    if (lm_ != nullptr) {
+    if (lm_ != nullptr && config_.landmark_preferred) {
       lm_->preferred(s, applicable_, lm_preferred_);
       preferred_.insert(preferred_.end(), lm_preferred_.begin(), lm_preferred_.end());
     }

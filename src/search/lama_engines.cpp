@@ -36,6 +36,7 @@ Outcome run_lama(const EngineInput& in) {
   landmarks::LandmarkCount count(in.task, graph, true);
   LamaConfig config;
   config.preferred_operators = in.settings.flag("preferred-operators");
+  config.landmark_preferred = in.settings.flag("landmark-preferred");
   LamaSearch search(in.task, in.generator, in.options, in.guard, *ff, graph.size() > 0 ? &count : nullptr, config);
   return search.run();
 }
@@ -92,6 +93,7 @@ Outcome run_anytime(const EngineInput& in, Outcome first) {
     config.reopen = true;
     config.cost_bound = best.cost;
     config.preferred_operators = in.settings.flag_or("preferred-operators", true);
+    config.landmark_preferred = in.settings.flag_or("landmark-preferred", LamaConfig{}.landmark_preferred);
     LamaSearch search(in.task, in.generator, in.options, in.guard, *ff, graph.size() > 0 ? &count : nullptr, config);
     go_on = improve(search.run());
   }

@@ -11,6 +11,7 @@
 
 #include "artiplan/search/heuristic.hpp"
 #include "search/engines.hpp"
+#include "search/lama.hpp"
 #include "search/optimal/astar_scp.hpp"
 
 namespace artiplan::search {
@@ -34,6 +35,16 @@ OptionInfo preferred_operators_option() {
           OptionType::boolean,
           true,
           "a second open list for the successors by the heuristic's preferred (helpful) operators",
+          -INFINITY,
+          INFINITY,
+          {}};
+}
+
+OptionInfo landmark_preferred_option() {
+  return {"landmark-preferred",
+          OptionType::boolean,
+          LamaConfig{}.landmark_preferred,
+          "the landmark count's preferred operators (achievers of the next landmarks) join hFF's helpful actions",
           -INFINITY,
           INFINITY,
           {}};
@@ -73,7 +84,7 @@ std::vector<EngineSpec> make_table() {
       {info("lama",
             "LAMA's search: lazy greedy best-first alternating hFF and landmark-count queues with preferred "
             "operators and boosting; with anytime, restarts weighted A* (5, 3, 2, 1) as LAMA does",
-            true, false, true, {preferred_operators_option()}),
+            true, false, true, {preferred_operators_option(), landmark_preferred_option()}),
        [](const EngineInput& in) { return run_lama(in); }},
       {info("bfs", "breadth-first search: optimal in plan length (ignores action costs)", false, true, true,
             {symmetry_option()}),

@@ -145,6 +145,14 @@ TEST(Registry, TheGivenValuesReachTheEngine) {
   ASSERT_EQ(plain.status, Status::solved);
   EXPECT_NE(preferred.statistics.evaluated, plain.statistics.evaluated);
 
+  // Blocksworld's last problem: with the landmark count's preferred operators, lama evaluates two more states.
+  const testing::LoadedTask blocks = classic("blocksworld/p03");
+  const SearchResult landmark_preferred = run(blocks, "lama", {{"landmark-preferred", true}});
+  const SearchResult ff_preferred = run(blocks, "lama", {{"landmark-preferred", false}});
+  ASSERT_EQ(landmark_preferred.status, Status::solved);
+  ASSERT_EQ(ff_preferred.status, Status::solved);
+  EXPECT_NE(landmark_preferred.statistics.evaluated, ff_preferred.statistics.evaluated);
+
   const testing::LoadedTask three =
       testing::load_task(testing::source_path("domains/articulated/conditional-domain.pddl"),
                          testing::source_path("domains/articulated/conditional-3joints-90.pddl"));

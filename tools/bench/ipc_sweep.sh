@@ -6,6 +6,7 @@
 #   domain problem limit status engine wall_s total_s grounding_s expanded length valid message
 #
 #   tools/bench/ipc_sweep.sh BUILD_DIR IPC_DIR N TIME_LIMIT LOW_LIMIT [DOMAIN...]
+#     SOLVE_OPTIONS="--engine lama --landmark-preferred false" adds options to every solve (default: auto)
 #   tools/bench/ipc_sweep.sh --ground BUILD_DIR IPC_DIR N      # parse + ground the first N problems of every domain
 #     (one line per domain: how many grounded, the largest task's size, the first error verbatim)
 set -uo pipefail
@@ -60,7 +61,7 @@ for dir in "${dirs[@]}"; do
     stem=${problem%.pddl}
     domain=$(domain_for "$dir" "$stem")
     start=$(date +%s.%N)
-    "$ps" solve --json --time-limit "$this_limit" --memory-limit 3072 "$domain" "$dir/$problem" > "$work/out.json" 2> "$work/err"
+    "$ps" solve --json --time-limit "$this_limit" --memory-limit 3072 ${SOLVE_OPTIONS:-} "$domain" "$dir/$problem" > "$work/out.json" 2> "$work/err"
     rc=$?
     wall=$(echo "$(date +%s.%N) - $start" | bc)
     if ! jq -e . "$work/out.json" > /dev/null 2>&1; then
