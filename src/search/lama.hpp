@@ -22,7 +22,7 @@ struct LamaConfig {
   bool reopen = false;
   bool preferred_operators = true;
   /// The landmark count's preferred operators join hFF's (LAMA 2011); off, hFF's helpful actions alone are
-  /// preferred (Fast Downward's `lama` and `lama-first` since 2023).
+  /// preferred (Fast Downward's `lama` and `lama-first` aliases).
   bool landmark_preferred = true;
   std::int64_t boost = 1000;
   std::int64_t cost_bound = std::numeric_limits<std::int64_t>::max();  ///< prune states with g >= bound

@@ -60,7 +60,8 @@ TEST(EngineOptions, AnOptionTheEngineDoesNotTakeIsBadInput) {
   EXPECT_NE(r.err.find("engine 'auto' has no option 'heuristic'"), std::string::npos) << r.err;
   r = run_plan_solve("solve " + kProblem + " --engine lama --option depth=3");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("engine 'lama' has no option 'depth' (its options: preferred-operators, landmark-preferred)"), std::string::npos)
+  EXPECT_NE(r.err.find("engine 'lama' has no option 'depth' (its options: preferred-operators, landmark-preferred)"),
+            std::string::npos)
       << r.err;
 }
 
