@@ -14,18 +14,25 @@ BestFirstSearch::BestFirstSearch(const CompiledTask& task, const SuccessorGenera
 
 std::size_t BestFirstSearch::memory_bytes() const {
   return base_memory_bytes() + (open_.size() + preferred_open_.size()) * sizeof(Entry) * 2 + closed_.capacity() +
-         evaluator_.memory_bytes();
+         typed_open_.memory_bytes() + evaluator_.memory_bytes();
 }
 
-void BestFirstSearch::push(const Entry& entry, bool preferred) {
+void BestFirstSearch::push(const Entry& entry, bool preferred, std::int64_t g) {
   if (preferred && config_.preferred_operators) preferred_open_.push(entry);
   open_.push(entry);  // preferred successors go into both queues, as in Fast Downward's alternation
+  if (config_.type_based) typed_open_.push(entry.key[0], g, entry);
 }
 
 bool BestFirstSearch::pop(Entry& entry) {
+  // Every third pop outside a boost is the type-based list's, or every pop once the others are empty.
+  const bool others_empty = open_.empty() && preferred_open_.empty();
+  if (!typed_open_.empty() && (others_empty || (preferred_priority_ <= 0 && ++typed_turns_ % 3 == 0))) {
+    entry = typed_open_.pop();
+    return true;
+  }
   // Alternate between the queues; after progress the preferred queue gets a run of extra turns.
   bool use_preferred = !preferred_open_.empty() && (preferred_priority_ > 0 || (++turns_ & 1) == 0);
-  if (open_.empty() && preferred_open_.empty()) return false;
+  if (others_empty) return false;
   if (open_.empty()) use_preferred = true;
   Queue& queue = use_preferred ? preferred_open_ : open_;
   if (use_preferred && preferred_priority_ > 0) --preferred_priority_;
@@ -81,7 +88,7 @@ Outcome BestFirstSearch::run_eager() {
     return outcome;
   }
   if (config_.reopen) key[2] = 0;
-  push({key, sequence_++, root, 0}, false);
+  push({key, sequence_++, root, 0}, false, 0);
   std::vector<std::uint32_t> preferred_ops;
   while (true) {
     if (auto limit = guard_.check([this] { return memory_bytes(); })) {
@@ -138,7 +145,7 @@ Outcome BestFirstSearch::run_eager() {
       if (guard_.expired()) return time_limit();
       if (!alive) continue;
       if (config_.reopen) key[2] = g;  // A* keys end in g, which also marks stale entries
-      push({key, sequence_++, next, 0}, preferred_mask_[op]);
+      push({key, sequence_++, next, 0}, preferred_mask_[op], g);
     }
     for (std::uint32_t op : preferred_ops) preferred_mask_[op] = false;
   }
@@ -153,7 +160,7 @@ Outcome BestFirstSearch::run_lazy() {
     return outcome;
   }
   // Entries are (parent, operator) pairs keyed by the parent's evaluation; the root is its own entry.
-  push({Key{}, sequence_++, root, 0xFFFFFFFFU}, false);
+  push({Key{}, sequence_++, root, 0xFFFFFFFFU}, false, 0);
   std::vector<std::uint32_t> preferred_ops;
   while (true) {
     if (auto limit = guard_.check([this] { return memory_bytes(); })) {
@@ -193,7 +200,8 @@ Outcome BestFirstSearch::run_lazy() {
     preferred_ops.assign(evaluator_.preferred().begin(), evaluator_.preferred().end());
     for (std::uint32_t op : preferred_ops) preferred_mask_[op] = true;
     collect_applicable(registry_.get(state));
-    for (std::uint32_t op : applicable_) push({key, sequence_++, state, op}, preferred_mask_[op]);
+    for (std::uint32_t op : applicable_)
+      push({key, sequence_++, state, op}, preferred_mask_[op], g_[state] + op_cost(op));
     for (std::uint32_t op : preferred_ops) preferred_mask_[op] = false;
   }
 }

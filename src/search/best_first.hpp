@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "search/engine_base.hpp"
+#include "search/type_buckets.hpp"
 
 namespace artiplan::search::detail {
 
@@ -33,6 +34,8 @@ struct BestFirstConfig {
   bool goal_test_at_generation = false;  ///< satisficing search: stop at the first goal generated
   std::int64_t cost_bound = std::numeric_limits<std::int64_t>::max();  ///< prune states with g >= bound
   const ObjectSymmetry* symmetry = nullptr;  ///< store states in canonical form under these object swaps
+  /// A third open list, type-based exploration (type_buckets.hpp) over (first key, g), taking every third pop.
+  bool type_based = false;
 };
 
 class BestFirstSearch : public SearchBase {
@@ -53,7 +56,8 @@ class BestFirstSearch : public SearchBase {
   Outcome run_eager();
   Outcome run_lazy();
   bool pop(Entry& entry);
-  void push(const Entry& entry, bool preferred);
+  /// `g` is the path cost of the entry's state (lazy: of the successor it stands for).
+  void push(const Entry& entry, bool preferred, std::int64_t g);
   [[nodiscard]] std::size_t memory_bytes() const;
   Outcome solved(StateId goal);
   Outcome exhausted() const;
@@ -62,6 +66,8 @@ class BestFirstSearch : public SearchBase {
   NodeEvaluator& evaluator_;
   BestFirstConfig config_;
   Queue open_, preferred_open_;
+  TypeBuckets<Entry> typed_open_;
+  std::uint64_t typed_turns_ = 0;
   std::uint64_t sequence_ = 0;
   std::uint64_t turns_ = 0;
   int preferred_priority_ = 0;  // > 0: take from the preferred queue (boosted after progress)

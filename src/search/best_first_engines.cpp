@@ -41,6 +41,7 @@ Outcome run_gbfs(const EngineInput& in, bool lazy) {
   config.preferred_operators = in.settings.flag("preferred-operators");
   config.goal_test_at_generation = !lazy;
   if (in.settings.flag_or("symmetry", false)) config.symmetry = &in.context.object_symmetry();
+  config.type_based = in.settings.flag("type-based");
   BestFirstSearch search(in.task, in.generator, in.options, in.guard, evaluator, config);
   return search.run();
 }

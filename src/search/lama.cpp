@@ -20,7 +20,7 @@ std::size_t LamaSearch::memory_bytes() const {
   std::size_t entries = 0;
   for (const Queue& q : queues_) entries += q.size();
   return base_memory_bytes() + entries * sizeof(Entry) * 2 + ops_.capacity() * 4 + accepted_.capacity() * 8 +
-         closed_.capacity();
+         closed_.capacity() + typed_.memory_bytes();
 }
 
 std::int64_t LamaSearch::key(std::int64_t g, std::int64_t h) const {
@@ -38,6 +38,13 @@ bool LamaSearch::pop(StateId& parent, std::uint32_t& op) {
   std::size_t best = num_queues_;
   for (std::size_t q = 0; q < num_queues_; ++q)
     if (!queues_[q].empty() && (best == num_queues_ || priority_[q] < priority_[best])) best = q;
+  if (!typed_.empty() && (best == num_queues_ || priority_[4] < priority_[best])) {
+    ++priority_[4];
+    const Successor next = typed_.pop();
+    parent = next.parent;
+    op = next.op;
+    return true;
+  }
   if (best == num_queues_) return false;
   ++priority_[best];
   Entry entry = queues_[best].top();
@@ -116,6 +123,8 @@ void LamaSearch::expand(StateId state) {
   };
   push_group(false);
   if (!preferred_.empty()) push_group(true);
+  if (config_.type_based)
+    for (std::uint32_t op : applicable_) typed_.push(h_ff_, g + op_cost(op), {state, op});
   for (std::uint32_t op : preferred_) preferred_mask_[op] = 0;
 }
 

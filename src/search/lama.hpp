@@ -14,6 +14,7 @@
 #include "artiplan/search/heuristic.hpp"
 #include "search/engine_base.hpp"
 #include "search/landmarks/landmark_count.hpp"
+#include "search/type_buckets.hpp"
 
 namespace artiplan::search::detail {
 
@@ -24,6 +25,9 @@ struct LamaConfig {
   /// The landmark count's preferred operators join hFF's (LAMA 2011); off, hFF's helpful actions alone are
   /// preferred (Fast Downward's `lama` and `lama-first` aliases).
   bool landmark_preferred = true;
+  /// A fifth open list, type-based exploration over (hFF, g) (type_buckets.hpp), taking its turns like the others:
+  /// where hFF's plateaus hide dead ends (pathways, citycar, cave diving) it reaches other classes of states.
+  bool type_based = true;
   std::int64_t boost = 1000;
   std::int64_t cost_bound = std::numeric_limits<std::int64_t>::max();  ///< prune states with g >= bound
 };
@@ -63,7 +67,12 @@ class LamaSearch : public SearchBase {
   LamaConfig config_;
   std::uint32_t lm_words_;
   std::array<Queue, 4> queues_;  // ff, ff preferred, landmarks, landmarks preferred
-  std::array<std::int64_t, 4> priority_{};
+  struct Successor {
+    StateId parent;
+    std::uint32_t op;
+  };
+  TypeBuckets<Successor> typed_;            // the fifth list (config_.type_based)
+  std::array<std::int64_t, 5> priority_{};  // the four queues, then typed_
   std::size_t num_queues_;
   std::uint64_t sequence_ = 0;
   std::int64_t h_ff_ = 0, h_lm_ = 0;

@@ -37,6 +37,7 @@ Outcome run_lama(const EngineInput& in) {
   LamaConfig config;
   config.preferred_operators = in.settings.flag("preferred-operators");
   config.landmark_preferred = in.settings.flag("landmark-preferred");
+  config.type_based = in.settings.flag("type-based");
   LamaSearch search(in.task, in.generator, in.options, in.guard, *ff, graph.size() > 0 ? &count : nullptr, config);
   return search.run();
 }

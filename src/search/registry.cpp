@@ -50,6 +50,16 @@ OptionInfo landmark_preferred_option() {
           {}};
 }
 
+OptionInfo type_based_option(bool default_value) {
+  return {"type-based",
+          OptionType::boolean,
+          default_value,
+          "a further open list that pops a random node of a random (h, g) class (type-based exploration)",
+          -INFINITY,
+          INFINITY,
+          {}};
+}
+
 OptionInfo symmetry_option() {
   return {"symmetry",
           OptionType::boolean,
@@ -84,7 +94,8 @@ std::vector<EngineSpec> make_table() {
       {info("lama",
             "LAMA's search: lazy greedy best-first alternating hFF and landmark-count queues with preferred "
             "operators and boosting; with anytime, restarts weighted A* (5, 3, 2, 1) as LAMA does",
-            true, false, true, {preferred_operators_option(), landmark_preferred_option()}),
+            true, false, true,
+            {preferred_operators_option(), landmark_preferred_option(), type_based_option(LamaConfig{}.type_based)}),
        [](const EngineInput& in) { return run_lama(in); }},
       {info("bfs", "breadth-first search: optimal in plan length (ignores action costs)", false, true, true,
             {symmetry_option()}),
@@ -100,10 +111,10 @@ std::vector<EngineSpec> make_table() {
             false, true),
        [](const EngineInput& in) { return run_agenda(in); }},
       {info("gbfs", "eager greedy best-first search", true, false, true,
-            {heuristic_option("ff"), preferred_operators_option(), symmetry_option()}),
+            {heuristic_option("ff"), preferred_operators_option(), symmetry_option(), type_based_option(false)}),
        [](const EngineInput& in) { return run_gbfs(in, false); }},
       {info("lazy-gbfs", "lazy greedy best-first search", true, false, true,
-            {heuristic_option("ff"), preferred_operators_option()}),
+            {heuristic_option("ff"), preferred_operators_option(), type_based_option(false)}),
        [](const EngineInput& in) { return run_gbfs(in, true); }},
       {info("astar",
             "A*; optimal with an admissible heuristic (lmcut, max, blind, scp) and weight 1, weighted A* above", true,

@@ -60,8 +60,10 @@ TEST(EngineOptions, AnOptionTheEngineDoesNotTakeIsBadInput) {
   EXPECT_NE(r.err.find("engine 'auto' has no option 'heuristic'"), std::string::npos) << r.err;
   r = run_plan_solve("solve " + kProblem + " --engine lama --option depth=3");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("engine 'lama' has no option 'depth' (its options: preferred-operators, landmark-preferred)"),
-            std::string::npos)
+  EXPECT_NE(
+      r.err.find(
+          "engine 'lama' has no option 'depth' (its options: preferred-operators, landmark-preferred, type-based)"),
+      std::string::npos)
       << r.err;
 }
 

@@ -176,6 +176,45 @@ TEST(Engines, CompleteEnginesProveUnsolvability) {
   }
 }
 
+// Solvable in the delete relaxation, unsolvable in fact: one token, and two goals that each use it up; two free
+// bits multiply the states. The greedy engines must exhaust them, the type-based open list included.
+task::Task one_token_two_uses() {
+  task::TaskBuilder b;
+  const task::FactId token = b.add_fact("token");
+  const task::FactId first = b.add_fact("first");
+  const task::FactId second = b.add_fact("second");
+  for (const auto& [name, goal] : {std::pair{"use-first", first}, std::pair{"use-second", second}}) {
+    b.begin_operator(name, {}, 1);
+    b.add_precondition({token, true});
+    b.add_effect(goal, true);
+    b.add_effect(token, false);
+  }
+  for (int i = 0; i < 2; ++i) {
+    const task::FactId bit = b.add_fact("bit" + std::to_string(i));
+    b.begin_operator("flip", {std::to_string(i)}, 1);
+    b.add_precondition({bit, false});
+    b.add_effect(bit, true);
+  }
+  b.set_initial({token});
+  b.set_goal({{first, true}, {second, true}});
+  return b.finish();
+}
+
+TEST(Engines, TypeBasedExplorationStaysComplete) {
+  const task::Task t = one_token_two_uses();
+  for (const char* name : {"lama", "gbfs", "lazy-gbfs"}) {
+    for (const bool type_based : {false, true}) {
+      SearchOptions options;
+      options.engine = name;
+      options.decompose = false;
+      options.engine_options = {{"type-based", type_based}};
+      const SearchResult result = solve(t, options);
+      EXPECT_EQ(result.status, Status::unsolvable) << name << " type-based " << type_based << ": " << result.message;
+      EXPECT_GE(result.statistics.expanded, 4U) << name << ": every state is expanded";
+    }
+  }
+}
+
 TEST(Engines, SameInputSamePlan) {
   const std::vector<Case> cases = articulated_cases();
   for (const EngineInfo& engine : engines()) {

@@ -153,6 +153,35 @@ TEST(Registry, TheGivenValuesReachTheEngine) {
   ASSERT_EQ(ff_preferred.status, Status::solved);
   EXPECT_NE(landmark_preferred.statistics.evaluated, ff_preferred.statistics.evaluated);
 
+  // Type-based exploration: a fifth (lama) or third (gbfs, lazy-gbfs) open list of random picks, the same on
+  // every run. The task has a plateau (three switches to turn on before the token comes back) for it to change.
+  const testing::LoadedTask switches = testing::load_task_strings(R"pddl(
+(define (domain token)
+  (:requirements :strips :typing)
+  (:types switch)
+  (:constants s0 s1 s2 - switch)
+  (:predicates (token) (first) (second) (off ?s - switch) (on ?s - switch))
+  (:action use-first :parameters () :precondition (token) :effect (and (first) (not (token))))
+  (:action use-second :parameters () :precondition (token) :effect (and (second) (not (token))))
+  (:action flip :parameters (?s - switch) :precondition (off ?s) :effect (and (on ?s) (not (off ?s))))
+  (:action refill :parameters () :precondition (and (on s0) (on s1) (on s2)) :effect (token))))pddl",
+                                                                  R"pddl(
+(define (problem two-uses) (:domain token)
+  (:objects s3 s4 s5 - switch)
+  (:init (token) (off s0) (off s1) (off s2) (off s3) (off s4) (off s5))
+  (:goal (and (first) (second)))))pddl");
+  for (const char* engine : {"lama", "gbfs", "lazy-gbfs"}) {
+    SCOPED_TRACE(engine);
+    const SearchResult greedy = run(switches, engine, {{"type-based", false}});
+    const SearchResult typed = run(switches, engine, {{"type-based", true}});
+    const SearchResult again = run(switches, engine, {{"type-based", true}});
+    ASSERT_EQ(greedy.status, Status::solved);
+    ASSERT_EQ(typed.status, Status::solved);
+    EXPECT_NE(greedy.statistics.evaluated, typed.statistics.evaluated);
+    EXPECT_EQ(typed.plan, again.plan);
+    EXPECT_EQ(typed.statistics.evaluated, again.statistics.evaluated);
+  }
+
   const testing::LoadedTask three =
       testing::load_task(testing::source_path("domains/articulated/conditional-domain.pddl"),
                          testing::source_path("domains/articulated/conditional-3joints-90.pddl"));
