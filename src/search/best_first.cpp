@@ -13,21 +13,38 @@ BestFirstSearch::BestFirstSearch(const CompiledTask& task, const SuccessorGenera
 }
 
 std::size_t BestFirstSearch::memory_bytes() const {
-  return base_memory_bytes() + (open_.size() + preferred_open_.size()) * sizeof(Entry) * 2 + closed_.capacity() +
-         typed_open_.memory_bytes() + evaluator_.memory_bytes();
+  return base_memory_bytes() + (open_.size() + preferred_open_.size()) * sizeof(Entry) * 2 + ops_.capacity() * 4 +
+         closed_.capacity() + typed_open_.memory_bytes() + evaluator_.memory_bytes();
 }
 
 void BestFirstSearch::push(const Entry& entry, bool preferred, std::int64_t g) {
   if (preferred && config_.preferred_operators) preferred_open_.push(entry);
   open_.push(entry);  // preferred successors go into both queues, as in Fast Downward's alternation
-  if (config_.type_based) typed_open_.push(entry.key[0], g, entry);
+  if (config_.type_based) typed_open_.push(entry.key[0], g, {entry.key[0], entry.state, no_operator});
 }
 
-bool BestFirstSearch::pop(Entry& entry) {
+void BestFirstSearch::push_successors(StateId state, const Key& key) {
+  const std::uint64_t sequence = sequence_++;
+  auto push_list = [&](Queue& queue, bool only_preferred) {
+    const auto begin = static_cast<std::uint32_t>(ops_.size());
+    for (std::uint32_t op : applicable_)
+      if (!only_preferred || preferred_mask_[op]) ops_.push_back(op);
+    const auto end = static_cast<std::uint32_t>(ops_.size());
+    if (begin < end) queue.push({key, sequence, state, begin, end});
+  };
+  push_list(open_, false);
+  if (config_.preferred_operators) push_list(preferred_open_, true);
+  if (config_.type_based)
+    for (std::uint32_t op : applicable_) typed_open_.push(key[0], g_[state] + op_cost(op), {key[0], state, op});
+}
+
+bool BestFirstSearch::pop(Entry& entry, std::uint32_t& op) {
   // Every third pop outside a boost is the type-based list's, or every pop once the others are empty.
   const bool others_empty = open_.empty() && preferred_open_.empty();
   if (!typed_open_.empty() && (others_empty || (preferred_priority_ <= 0 && ++typed_turns_ % 3 == 0))) {
-    entry = typed_open_.pop();
+    const TypedEntry typed = typed_open_.pop();
+    entry = Entry{{typed.key0, 0, 0}, 0, typed.state, 0, 0};
+    op = typed.op;
     return true;
   }
   // Alternate between the queues; after progress the preferred queue gets a run of extra turns.
@@ -38,6 +55,12 @@ bool BestFirstSearch::pop(Entry& entry) {
   if (use_preferred && preferred_priority_ > 0) --preferred_priority_;
   entry = queue.top();
   queue.pop();
+  op = no_operator;
+  if (entry.begin < entry.end) {
+    op = ops_[entry.begin];
+    Entry rest = entry;
+    if (++rest.begin < rest.end) queue.push(rest);
+  }
   return true;
 }
 
@@ -88,7 +111,7 @@ Outcome BestFirstSearch::run_eager() {
     return outcome;
   }
   if (config_.reopen) key[2] = 0;
-  push({key, sequence_++, root, 0}, false, 0);
+  push({key, sequence_++, root, 0, 0}, false, 0);
   std::vector<std::uint32_t> preferred_ops;
   while (true) {
     if (auto limit = guard_.check([this] { return memory_bytes(); })) {
@@ -96,7 +119,8 @@ Outcome BestFirstSearch::run_eager() {
       return outcome;
     }
     Entry entry{};
-    if (!pop(entry)) return exhausted();
+    std::uint32_t no_op = 0;
+    if (!pop(entry, no_op)) return exhausted();
     const StateId state = entry.state;
     closed_.resize(registry_.size(), 0);
     if (closed_[state] != 0) continue;                          // a stale entry (reached again, or already expanded)
@@ -145,7 +169,7 @@ Outcome BestFirstSearch::run_eager() {
       if (guard_.expired()) return time_limit();
       if (!alive) continue;
       if (config_.reopen) key[2] = g;  // A* keys end in g, which also marks stale entries
-      push({key, sequence_++, next, 0}, preferred_mask_[op], g);
+      push({key, sequence_++, next, 0, 0}, preferred_mask_[op], g);
     }
     for (std::uint32_t op : preferred_ops) preferred_mask_[op] = false;
   }
@@ -159,8 +183,8 @@ Outcome BestFirstSearch::run_lazy() {
     outcome.message = "the pruner rejects the initial state";
     return outcome;
   }
-  // Entries are (parent, operator) pairs keyed by the parent's evaluation; the root is its own entry.
-  push({Key{}, sequence_++, root, 0xFFFFFFFFU}, false, 0);
+  // Entries stand for (parent, operator) pairs keyed by the parent's evaluation; the root is an entry of its own.
+  open_.push({Key{}, sequence_++, root, 0, 0});
   std::vector<std::uint32_t> preferred_ops;
   while (true) {
     if (auto limit = guard_.check([this] { return memory_bytes(); })) {
@@ -168,19 +192,20 @@ Outcome BestFirstSearch::run_lazy() {
       return outcome;
     }
     Entry entry{};
-    if (!pop(entry)) return exhausted();
+    std::uint32_t op = no_operator;
+    if (!pop(entry, op)) return exhausted();
     StateId state = entry.state;
-    if (entry.op != 0xFFFFFFFFU) {
-      const std::int64_t g = g_[entry.state] + op_cost(entry.op);
+    if (op != no_operator) {
+      const std::int64_t g = g_[entry.state] + op_cost(op);
       if (g >= config_.cost_bound) {
         ++bound_pruned_;
         continue;
       }
       bool is_new = false;
-      state = generate(entry.state, entry.op, is_new);
+      state = generate(entry.state, op, is_new);
       if (state == no_state) continue;
       if (!is_new) continue;  // lazy search without reopening: the first path to a state is kept
-      set_node(state, entry.state, entry.op, g);
+      set_node(state, entry.state, op, g);
     }
     closed_.resize(registry_.size(), 0);
     if (closed_[state] != 0) continue;
@@ -188,7 +213,7 @@ Outcome BestFirstSearch::run_lazy() {
     if (task_.is_goal(registry_.get(state))) return solved(state);
     Key key{};
     ++stats_.evaluated;
-    const Word* parent = entry.op == 0xFFFFFFFFU ? nullptr : registry_.get(entry.state);
+    const Word* parent = op == no_operator ? nullptr : registry_.get(entry.state);
     const bool alive = evaluator_.evaluate(registry_.get(state), parent, g_[state], key);
     if (guard_.expired()) return time_limit();
     if (!alive) continue;
@@ -198,11 +223,10 @@ Outcome BestFirstSearch::run_lazy() {
       best_key0_ = key[0];
     }
     preferred_ops.assign(evaluator_.preferred().begin(), evaluator_.preferred().end());
-    for (std::uint32_t op : preferred_ops) preferred_mask_[op] = true;
+    for (std::uint32_t preferred : preferred_ops) preferred_mask_[preferred] = true;
     collect_applicable(registry_.get(state));
-    for (std::uint32_t op : applicable_)
-      push({key, sequence_++, state, op}, preferred_mask_[op], g_[state] + op_cost(op));
-    for (std::uint32_t op : preferred_ops) preferred_mask_[op] = false;
+    push_successors(state, key);
+    for (std::uint32_t preferred : preferred_ops) preferred_mask_[preferred] = false;
   }
 }
 

@@ -34,7 +34,8 @@ struct BestFirstConfig {
   bool goal_test_at_generation = false;  ///< satisficing search: stop at the first goal generated
   std::int64_t cost_bound = std::numeric_limits<std::int64_t>::max();  ///< prune states with g >= bound
   const ObjectSymmetry* symmetry = nullptr;  ///< store states in canonical form under these object swaps
-  /// A third open list, type-based exploration (type_buckets.hpp) over (first key, g), taking every third pop.
+  /// A third open list, type-based exploration (type_buckets.hpp) over (first key, g), taking every third pop
+  /// (greedy search only: not with `reopen`).
   bool type_based = false;
 };
 
@@ -45,19 +46,26 @@ class BestFirstSearch : public SearchBase {
   Outcome run();
 
  private:
+  // Eager search: one entry per state (begin == end). Lazy search: one entry per expanded state and list, for
+  // its successors by the operators ops_[begin, end), all with the parent's key; a pop takes the first and puts
+  // the rest back with the same key and sequence number (the order of one entry per successor, at 4 bytes per
+  // successor). The lazy root is an entry without operators.
   struct Entry {
     Key key;
     std::uint64_t sequence;  // FIFO among equal keys: deterministic, and breadth-first on plateaus
     StateId state;           // eager: the state; lazy: the parent
-    std::uint32_t op;        // lazy: the operator to apply (unused in eager search)
+    std::uint32_t begin, end;
     bool operator>(const Entry& other) const { return key != other.key ? key > other.key : sequence > other.sequence; }
   };
   using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<>>;
   Outcome run_eager();
   Outcome run_lazy();
-  bool pop(Entry& entry);
-  /// `g` is the path cost of the entry's state (lazy: of the successor it stands for).
+  /// The next entry; `op` is the operator to apply to its state (lazy search), or no_operator for the state itself.
+  bool pop(Entry& entry, std::uint32_t& op);
+  /// Eager search: queues `entry`, a state of path cost g.
   void push(const Entry& entry, bool preferred, std::int64_t g);
+  /// Lazy search: queues the successors of `state` by applicable_, keyed by its `key`.
+  void push_successors(StateId state, const Key& key);
   [[nodiscard]] std::size_t memory_bytes() const;
   Outcome solved(StateId goal);
   Outcome exhausted() const;
@@ -66,7 +74,15 @@ class BestFirstSearch : public SearchBase {
   NodeEvaluator& evaluator_;
   BestFirstConfig config_;
   Queue open_, preferred_open_;
-  TypeBuckets<Entry> typed_open_;
+  // The type-based list holds what a pop needs (not the whole entry: it is for every successor, and lazy search
+  // on large tasks has tens of millions of them).
+  struct TypedEntry {
+    std::int64_t key0;
+    StateId state;
+    std::uint32_t op;  // lazy: the operator to apply to state
+  };
+  static constexpr std::uint32_t no_operator = 0xFFFFFFFFU;
+  TypeBuckets<TypedEntry> typed_open_;
   std::uint64_t typed_turns_ = 0;
   std::uint64_t sequence_ = 0;
   std::uint64_t turns_ = 0;
@@ -74,6 +90,7 @@ class BestFirstSearch : public SearchBase {
   std::int64_t best_key0_ = std::numeric_limits<std::int64_t>::max();
   std::vector<std::uint8_t> closed_;
   std::vector<bool> preferred_mask_;
+  std::vector<std::uint32_t> ops_;  // lazy search: the operator lists of the entries
   std::uint64_t bound_pruned_ = 0;
 };
 

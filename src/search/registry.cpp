@@ -114,7 +114,7 @@ std::vector<EngineSpec> make_table() {
             {heuristic_option("ff"), preferred_operators_option(), symmetry_option(), type_based_option(false)}),
        [](const EngineInput& in) { return run_gbfs(in, false); }},
       {info("lazy-gbfs", "lazy greedy best-first search", true, false, true,
-            {heuristic_option("ff"), preferred_operators_option(), type_based_option(false)}),
+            {heuristic_option("ff"), preferred_operators_option(), type_based_option(true)}),
        [](const EngineInput& in) { return run_gbfs(in, true); }},
       {info("astar",
             "A*; optimal with an admissible heuristic (lmcut, max, blind, scp) and weight 1, weighted A* above", true,

@@ -5,6 +5,7 @@
 // or in a region of dead ends that h does not see also explores elsewhere.
 
 #include <cstdint>
+#include <deque>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -34,7 +35,7 @@ class TypeBuckets {
   /// Removes and returns a random entry of a random bucket. Precondition: !empty().
   Item pop() {
     const auto b = static_cast<std::uint32_t>(next_random() % buckets_.size());
-    std::vector<Item>& bucket = buckets_[b];
+    std::deque<Item>& bucket = buckets_[b];
     const std::size_t i = next_random() % bucket.size();
     Item item = bucket[i];
     bucket[i] = bucket.back();
@@ -44,11 +45,12 @@ class TypeBuckets {
     return item;
   }
 
+  /// An estimate that costs O(1): the entries, and per bucket its index entry, its type and the deque's
+  /// bookkeeping with one partly used block.
   [[nodiscard]] std::size_t memory_bytes() const {
-    std::size_t bytes = index_.size() * (sizeof(Type) + sizeof(std::uint32_t) + 2 * sizeof(void*)) +
-                        types_.capacity() * sizeof(Type) + buckets_.capacity() * sizeof(std::vector<Item>);
-    for (const std::vector<Item>& bucket : buckets_) bytes += bucket.capacity() * sizeof(Item);
-    return bytes;
+    constexpr std::size_t per_bucket =
+        sizeof(Type) * 2 + sizeof(std::uint32_t) + 2 * sizeof(void*) + sizeof(std::deque<Item>) + 512;
+    return size_ * sizeof(Item) + buckets_.size() * per_bucket;
   }
 
  private:
@@ -84,7 +86,8 @@ class TypeBuckets {
   }
 
   std::unordered_map<Type, std::uint32_t, TypeHash> index_;
-  std::vector<std::vector<Item>> buckets_;
+  // Deques: a bucket of millions grows block by block, without the copy and the doubled peak of a vector.
+  std::vector<std::deque<Item>> buckets_;
   std::vector<Type> types_;  // the type of each bucket
   std::size_t size_ = 0;
   std::uint64_t random_state_;
