@@ -119,8 +119,8 @@ Outcome BestFirstSearch::run_eager() {
       return outcome;
     }
     Entry entry{};
-    std::uint32_t no_op = 0;
-    if (!pop(entry, no_op)) return exhausted();
+    std::uint32_t unused_op = 0;  // eager entries are states
+    if (!pop(entry, unused_op)) return exhausted();
     const StateId state = entry.state;
     closed_.resize(registry_.size(), 0);
     if (closed_[state] != 0) continue;                          // a stale entry (reached again, or already expanded)

@@ -95,6 +95,7 @@ Outcome run_anytime(const EngineInput& in, Outcome first) {
     config.cost_bound = best.cost;
     config.preferred_operators = in.settings.flag_or("preferred-operators", true);
     config.landmark_preferred = in.settings.flag_or("landmark-preferred", LamaConfig{}.landmark_preferred);
+    config.type_based = false;  // measured for the first, greedy plan only; the restarts search as before
     LamaSearch search(in.task, in.generator, in.options, in.guard, *ff, graph.size() > 0 ? &count : nullptr, config);
     go_on = improve(search.run());
   }
