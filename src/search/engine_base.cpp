@@ -139,6 +139,11 @@ StateId SearchBase::generate(StateId parent, std::uint32_t op, bool& is_new) {
     symmetry_->canonicalise(scratch_.data(), symmetry_workspace_, nullptr,
                             parent_[parent] == no_state ? nullptr : registry_.get(parent));
   ++stats_.generated;
+  if (symmetry_ != nullptr && symmetry_workspace_.dead_end) {  // no plan passes through it
+    ++stats_.pruned;
+    is_new = false;
+    return no_state;
+  }
   const StateId known = registry_.find(scratch_.data());
   if (known != no_state) {
     is_new = false;
@@ -179,7 +184,7 @@ std::vector<std::uint32_t> SearchBase::extract_plan(StateId goal) const {
   std::reverse(plan.begin(), plan.end());
   if (symmetry_ == nullptr || symmetry_->empty()) return plan;  // idle variables cleared: the same steps apply
   std::reverse(states.begin(), states.end());
-  return symmetry_->original_plan(states, plan, symmetry_workspace_.clear_idle);
+  return symmetry_->original_plan(states, plan, symmetry_workspace_.clearing);
 }
 
 std::int64_t plan_cost(const CompiledTask& task, const std::vector<std::uint32_t>& plan) {

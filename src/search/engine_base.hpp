@@ -128,11 +128,12 @@ class SearchBase {
   SearchBase& operator=(const SearchBase&) = delete;
   /// Stores every generated state as its canonical form under `symmetry` (null: as it is); plans are mapped
   /// back to the original objects.
-  /// With `clear_idle`, stored states also drop their idle variables (for searches that read nothing but the
-  /// state's applicable operators and goal test: bfs).
-  void use_symmetry(const ObjectSymmetry* symmetry, bool clear_idle = false) {
+  /// With `clearing`, stored states also drop their idle variables (for searches that read nothing but the
+  /// state's applicable operators and goal test: bfs), and with junk pruning what junk objects' pruned operators
+  /// read (idle_variables.hpp; the search is then incomplete).
+  void use_symmetry(const ObjectSymmetry* symmetry, IdleVariables::Clearing clearing = IdleVariables::Clearing::off) {
     symmetry_ = symmetry;
-    symmetry_workspace_.clear_idle = clear_idle;
+    symmetry_workspace_.clearing = clearing;
   }
 
  protected:

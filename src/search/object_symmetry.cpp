@@ -325,7 +325,8 @@ ObjectSymmetry::ObjectSymmetry(const CompiledTask& task) : task_(task), idle_(ta
     cliques_.clear();
   }
   num_plain_cliques_ = static_cast<std::uint32_t>(cliques_.size());
-  clique_of_var_.assign(num_vars, missing);  // find_guarded_cliques reads it for the cliques it makes
+  clique_of_var_.assign(num_vars, missing);
+  guarded_clique_of_var_.assign(num_vars, missing);
   find_guarded_cliques(object_vars, [&](std::uint32_t op, std::uint32_t object) {
     return std::binary_search(touched[object].begin(), touched[object].end(), op);
   });
@@ -350,9 +351,20 @@ ObjectSymmetry::ObjectSymmetry(const CompiledTask& task) : task_(task), idle_(ta
     for (const Guard& guard : pairs_[p].guards) add(pairs_of_var_[guard.var]);
   }
   for (std::uint32_t c = 0; c < cliques_.size(); ++c)
-    for (const std::uint32_t v : cliques_[c].vars) clique_of_var_[v] = c;
+    for (const std::uint32_t v : cliques_[c].vars) {
+      if (clique_of_var_[v] == missing) clique_of_var_[v] = c;
+      if (c >= num_plain_cliques_) guarded_clique_of_var_[v] = c;
+    }
   vars_of_word_.resize(task.layout.words());
   for (std::uint32_t v = 0; v < num_vars; ++v) vars_of_word_[task.layout.word_of(v)].push_back(v);
+  // Junk is looked for among the members of cliques: objects a task has spares of. (Objects in pairs only can
+  // be counters, such as cave diving's quantities, whose moves are all reversible.) Variables naming them are
+  // not frozen: the guarded cliques read which values they have.
+  std::set<std::uint32_t> interchangeable;
+  for (const Clique& clique : cliques_) interchangeable.insert(clique.objects.begin(), clique.objects.end());
+  std::vector<std::string> names;
+  for (const std::uint32_t object : interchangeable) names.push_back(objects_[object]);
+  idle_.set_interchangeable(names);
 }
 
 bool ObjectSymmetry::plain_exchange(const Pair& pair, const std::vector<std::vector<std::uint32_t>>& object_vars,
@@ -499,7 +511,7 @@ bool ObjectSymmetry::dead_outside_rows(const Word* state, std::uint32_t op, std:
   const CompiledOperator& o = task_.operators[op];
   if (!o.satisfiable) return true;
   for (const Condition& cond : task_.span(o.precondition)) {
-    if (!cond.equal || reachable_[cond.var].empty() || clique_of_var_[cond.var] == c) continue;
+    if (!cond.equal || reachable_[cond.var].empty() || guarded_clique_of_var_[cond.var] == c) continue;
     if (unreachable(state, cond.var, cond.value)) return true;
   }
   return false;
@@ -602,7 +614,7 @@ bool ObjectSymmetry::breakers_dead(const Word* state, const Breakers& set, OpDea
 
 void ObjectSymmetry::canonicalise(Word* state, Workspace& workspace, std::vector<Swap>* swaps,
                                   const Word* parent) const {
-  if (workspace.clear_idle) idle_.clear_idle(state, workspace.idle, parent);
+  workspace.dead_end = idle_.clear_idle(state, workspace.idle, parent, workspace.clearing);
   if (empty()) return;
   const std::uint32_t words = task_.layout.words();
   std::vector<Word>& image = workspace.image;
@@ -747,7 +759,8 @@ void ObjectSymmetry::drop_symmetric_operators(const Word* state, std::vector<std
 }
 
 std::vector<std::uint32_t> ObjectSymmetry::original_plan(const std::vector<const Word*>& states,
-                                                         const std::vector<std::uint32_t>& ops, bool clear_idle) const {
+                                                         const std::vector<std::uint32_t>& ops,
+                                                         IdleVariables::Clearing clearing) const {
   const auto num_objects = static_cast<std::uint32_t>(objects_.size());
   // The original object playing each canonical object's role.
   std::vector<std::uint32_t> from_canonical(num_objects);
@@ -756,7 +769,7 @@ std::vector<std::uint32_t> ObjectSymmetry::original_plan(const std::vector<const
   const std::uint32_t words = task_.layout.words();
   std::vector<Word> next(words);
   Workspace workspace;
-  workspace.clear_idle = clear_idle;
+  workspace.clearing = clearing;
   std::vector<std::uint32_t> plan;
   std::vector<Swap> swaps;
   for (std::size_t k = 0; k < ops.size(); ++k) {

@@ -38,6 +38,10 @@ class ObjectSymmetry {
   explicit ObjectSymmetry(const CompiledTask& task);
 
   [[nodiscard]] bool empty() const { return pairs_.empty() && cliques_.empty(); }
+  /// Whether junk pruning (idle_variables.hpp) has objects to watch.
+  [[nodiscard]] bool watches_junk() const { return idle_.watches_junk(); }
+  /// Whether some interchangeable object can be junk with a binding move (an air tank a diver can pick up).
+  [[nodiscard]] bool has_carried_spares() const { return idle_.has_carried_spares(); }
   /// Pairs whose swap is checked on its own (a symmetry once some operators can no longer apply).
   [[nodiscard]] std::size_t num_pairs() const { return pairs_.size(); }
   /// Sets of objects every two of which can be swapped in every state; states hold them sorted.
@@ -62,14 +66,17 @@ class ObjectSymmetry {
     std::vector<std::uint8_t> clique_dirty;
     std::uint32_t call = 0;
     IdleVariables::Workspace idle;
-    // Whether canonicalise() clears idle variables first. Off by default: heuristics and novelty would then see
-    // "none" values that the state did not have (in childsnack, BFWS with it expands 15 times as many states).
-    bool clear_idle = false;
+    // What canonicalise() clears first. Off by default: heuristics and novelty would then see "none" values that
+    // the state did not have (in childsnack, BFWS with idle variables cleared expands 15 times as many states).
+    IdleVariables::Clearing clearing = IdleVariables::Clearing::off;
+    // Set by canonicalise() when clearing found the goal unreachable in the delete relaxation from the parent
+    // (or the state): the state is a dead end.
+    bool dead_end = false;
   };
   /// A swap of two objects' roles, as canonicalise() applied it.
   using Swap = std::pair<std::uint32_t, std::uint32_t>;
-  /// Replaces `state` by a smaller equivalent state (with workspace.clear_idle, its idle variables cleared
-  /// first: idle_variables.hpp), appending
+  /// Replaces `state` by a smaller equivalent state (with workspace.clearing, its idle variables cleared
+  /// first, and with junk pruning what only junk objects' pruned operators read: idle_variables.hpp), appending
   /// the pairs swapped (in order) to `swaps` when given. `parent`, when given, is the canonical form of the state that
   /// `state` was reached from: then the pairs whose variables do not differ from it are not tried first (they were
   /// tried on it).
@@ -82,11 +89,11 @@ class ObjectSymmetry {
 
   /// The plan in the original state space for a path found over canonical states: `ops[k]` was applied to
   /// `states[k]` (states[0] the initial state, not canonicalised; states[k+1] = canonicalise(successor), with
-  /// states[k] as the parent for k > 0; the last state may be left out; `clear_idle` as the search's workspace).
+  /// states[k] as the parent for k > 0; the last state may be left out; `clearing` as the search's workspace).
   /// Throws std::logic_error if the mapped plan does not reach the goal (a bug).
-  [[nodiscard]] std::vector<std::uint32_t> original_plan(const std::vector<const Word*>& states,
-                                                         const std::vector<std::uint32_t>& ops,
-                                                         bool clear_idle = false) const;
+  [[nodiscard]] std::vector<std::uint32_t> original_plan(
+      const std::vector<const Word*>& states, const std::vector<std::uint32_t>& ops,
+      IdleVariables::Clearing clearing = IdleVariables::Clearing::off) const;
 
  private:
   struct Move {
@@ -176,7 +183,10 @@ class ObjectSymmetry {
   std::vector<Clique> cliques_;  // the plain ones first, then the guarded ones
   std::uint32_t num_plain_cliques_ = 0;
   std::uint32_t num_member_hints_ = 0;
-  std::vector<std::uint32_t> clique_of_var_;  // per variable: the clique whose row holds it, or none
+  // Per variable: the clique whose row holds it (a plain one before a guarded one), or none. A plain and a guarded
+  // clique's rows may share variables (cave diving's identical divers and its tanks both hold "holding d t").
+  std::vector<std::uint32_t> clique_of_var_;
+  std::vector<std::uint32_t> guarded_clique_of_var_;  // per variable: the guarded clique whose row holds it, or none
   std::vector<std::uint32_t> value_tables_;
   // Per variable: the pairs whose swap it decides (their moves read or write it, or it is the variable of one
   // of their guards).

@@ -63,8 +63,9 @@ void ObjectSymmetry::find_guarded_cliques(const std::vector<std::vector<std::uin
     paired.insert(pairs_[p].a);
     paired.insert(pairs_[p].b);
   }
-  std::set<std::uint32_t> used_vars;  // in some clique's rows already
-  for (const Clique& clique : cliques_) used_vars.insert(clique.vars.begin(), clique.vars.end());
+  // In some guarded clique's rows already. A plain clique's rows may be shared: sorting either clique applies a
+  // symmetry, and what a guarded clique's breakers need is judged outside its own rows only.
+  std::set<std::uint32_t> used_vars;
   std::set<std::uint32_t> placed;  // objects in a guarded clique
   std::vector<std::uint32_t> a_vars, b_vars;
   std::vector<std::pair<std::uint32_t, std::uint64_t>> shared;

@@ -71,6 +71,17 @@ OptionInfo symmetry_option() {
           {}};
 }
 
+OptionInfo junk_option() {
+  return {"junk",
+          OptionType::boolean,
+          false,
+          "symmetry, and prune the moves that pick up interchangeable objects which can only be carried about "
+          "(empty air tanks), forgetting such objects once put down; incomplete and not optimal",
+          -INFINITY,
+          INFINITY,
+          {}};
+}
+
 // Support flags in the order of EngineInfo: conditional effects, axioms, action costs, optimal, complete.
 EngineInfo info(std::string name, std::string description, bool action_costs, bool optimal, bool complete,
                 std::vector<OptionInfo> options = {}) {
@@ -98,7 +109,7 @@ std::vector<EngineSpec> make_table() {
             {preferred_operators_option(), landmark_preferred_option(), type_based_option(LamaConfig{}.type_based)}),
        [](const EngineInput& in) { return run_lama(in); }},
       {info("bfs", "breadth-first search: optimal in plan length (ignores action costs)", false, true, true,
-            {symmetry_option()}),
+            {symmetry_option(), junk_option()}),
        [](const EngineInput& in) { return run_bfs(in); }},
       {info("iw", "iterated width IW(1)..IW(k); incomplete", false, false, false, {width_option()}),
        [](const EngineInput& in) { return run_iw(in, static_cast<int>(in.settings.integer("width"))); }},

@@ -10,10 +10,20 @@ Outcome run_bfs(const EngineInput& in) {
   BreadthFirstSearch search(in.task, in.generator, in.options, in.guard, 0,
                             [&](const Word* s) { return in.task.is_goal(s); });
   // Breadth-first search reads nothing but applicable operators and the goal, so idle variables can go too.
-  if (in.settings.flag("symmetry")) search.use_symmetry(&in.context.object_symmetry(), true);
+  // Junk objects are looked for among interchangeable ones, so junk pruning implies symmetry.
+  const bool junk = in.settings.flag("junk");
+  const ObjectSymmetry& symmetry = in.context.object_symmetry();
+  const bool prunes = junk && symmetry.watches_junk();
+  if (junk || in.settings.flag("symmetry"))
+    search.use_symmetry(&symmetry, prunes ? IdleVariables::Clearing::idle_and_junk : IdleVariables::Clearing::idle);
   std::vector<Word> initial(in.task.layout.words());
   Transition(in.task).initial_state(initial.data());
-  return search.run(initial.data());
+  Outcome outcome = search.run(initial.data());
+  if (prunes && outcome.status == Status::unsolvable) {
+    outcome.complete = false;
+    outcome.message = "no plan found with junk objects pruned (pruning them is incomplete, so this is not a proof)";
+  }
+  return outcome;
 }
 
 Outcome run_iw(const EngineInput& in, int max_width) {

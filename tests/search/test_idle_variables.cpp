@@ -99,6 +99,23 @@ TEST(IdleVariables, TheToolARetiredWorkerHoldsIsCleared) {
   EXPECT_NE(w.compiled.layout.get(both.data(), holds2), w.compiled.none_value[holds2]);
 }
 
+TEST(IdleVariables, WhereARetiredWorkerStandsIsFrozen) {
+  // The place has no "none" value, and every step that reads it needs the worker working: once retired, the
+  // place is set to its first value, so retiring at p or at q leads to one state.
+  Workshop w;
+  detail::IdleVariables::Workspace workspace;
+  std::vector<detail::Word> at_p = w.after({{"retire", {"w1"}}});
+  std::vector<detail::Word> at_q = w.after({{"walk", {"w1", "p", "q"}}, {"retire", {"w1"}}});
+  ASSERT_NE(at_p, at_q);
+  w.idle.clear_idle(at_p.data(), workspace);
+  w.idle.clear_idle(at_q.data(), workspace);
+  EXPECT_EQ(at_p, at_q);
+  // w2 still works: where it stands stays.
+  std::vector<detail::Word> w2_at_q = w.after({{"walk", {"w2", "p", "q"}}, {"retire", {"w1"}}});
+  w.idle.clear_idle(w2_at_q.data(), workspace);
+  EXPECT_NE(w2_at_q, at_p);
+}
+
 TEST(IdleVariables, ClearingKeepsTheApplicableStepsAndTheirSuccessors) {
   // Random walks: in every state, the cleared state has the same applicable operators, and their successors
   // agree once cleared too.

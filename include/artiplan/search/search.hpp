@@ -34,7 +34,7 @@ struct Statistics {
   std::uint64_t expanded = 0;
   std::uint64_t generated = 0;
   std::uint64_t evaluated = 0;
-  std::uint64_t pruned = 0;
+  std::uint64_t pruned = 0;  ///< states the pruner refused, and dead ends bfs with symmetry recognised
   double search_seconds = 0;
   double total_seconds = 0;
   std::size_t peak_memory_bytes = 0;    ///< the largest engine estimate (registry, nodes, open lists, novelty tables)

@@ -1,0 +1,50 @@
+#pragma once
+// Objects that can only be carried about: an empty air tank in cave diving, a parcel no goal names.
+//
+// An object is junk in state s when no goal condition names it and every operator that names it and can still
+// apply from s (in the delete relaxation) has an inverse: an operator undoing exactly its changes (putting
+// down what the other picked up). Such an object can serve a plan only through the side effects of those
+// moves on other objects' variables (a diver's free capacity). Its binding moves, those that attach it to the
+// object their side effects are on (picking it up), are pruned; what frees that object (putting it down) is
+// kept. A junk object without side effects is pruned altogether.
+//
+// Pruning only removes operators from a state, so every plan found with it is a plan of the task; but a
+// search that prunes is no longer complete or optimal (a task could need to pick up an empty tank).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "search/compiled_task.hpp"
+
+namespace artiplan::search::detail {
+
+class JunkObjects {
+ public:
+  /// Watches the named objects of `task` (names it does not know are ignored).
+  JunkObjects(const CompiledTask& task, const std::vector<std::string>& objects);
+
+  [[nodiscard]] bool empty() const { return objects_.empty(); }
+  /// Whether some watched object has a binding move (one that pruning can remove while keeping its inverse).
+  [[nodiscard]] bool has_binding_moves() const { return has_binding_moves_; }
+
+  /// Appends to `pruned` the operators of the objects junk in a state from which exactly the operators with
+  /// live[op] != 0 can apply, and sets is_pruned[op] for each (both cleared by the caller).
+  void prune(const std::vector<std::uint8_t>& live, std::vector<std::uint32_t>& pruned,
+             std::vector<std::uint8_t>& is_pruned) const;
+
+ private:
+  struct Move {
+    std::uint32_t op = 0;
+    bool reversible = false;    // another operator undoes exactly its changes
+    bool side_effects = false;  // it changes variables that do not name the object
+    bool binding = false;       // it attaches the object to an object of its side effects
+  };
+  struct Watched {
+    std::vector<Move> moves;  // the operators naming the object
+  };
+  std::vector<Watched> objects_;
+  bool has_binding_moves_ = false;
+};
+
+}  // namespace artiplan::search::detail
