@@ -111,6 +111,15 @@ IdleVariables::IdleVariables(const CompiledTask& task) : task_(task) {
   atom_var_.resize(task.num_atoms);
   for (std::uint32_t v = 0; v < num_vars; ++v)
     for (std::uint32_t x = 0; x < task.domain_size[v]; ++x) atom_var_[task.atom_offset[v] + x] = v;
+  // Per candidate, the operators reading it.
+  std::vector<std::vector<std::uint32_t>> readers_of(candidates_.size());
+  for (std::uint32_t op = 0; op < task.operators.size(); ++op)
+    for (std::uint32_t k = reads_begin_[op]; k < reads_begin_[op + 1]; ++k) readers_of[reads_[k]].push_back(op);
+  candidate_readers_begin_.push_back(0);
+  for (const std::vector<std::uint32_t>& ops : readers_of) {
+    candidate_readers_.insert(candidate_readers_.end(), ops.begin(), ops.end());
+    candidate_readers_begin_.push_back(static_cast<std::uint32_t>(candidate_readers_.size()));
+  }
   users_begin_.push_back(0);
   for (const std::vector<std::uint32_t>& u : users) {
     users_.insert(users_.end(), u.begin(), u.end());
@@ -188,21 +197,23 @@ void IdleVariables::compute_reads(const Word* state, Workspace& workspace, Clear
     for (std::uint32_t k = users_begin_[a]; k < users_begin_[a + 1]; ++k)
       if (--workspace.missing[users_[k]] == 0) fire(users_[k]);
   }
-  const bool prune = clearing == Clearing::idle_and_junk && watches_junk();
-  if (prune) {
-    workspace.live.resize(task_.operators.size(), 0);
-    workspace.is_pruned.resize(task_.operators.size(), 0);
-    for (const std::uint32_t op : workspace.live_ops) workspace.live[op] = 1;
-    workspace.pruned.clear();
+  workspace.live.resize(task_.operators.size(), 0);
+  workspace.is_pruned.resize(task_.operators.size(), 0);
+  for (const std::uint32_t op : workspace.live_ops) workspace.live[op] = 1;
+  workspace.pruned.clear();
+  if (clearing == Clearing::idle_and_junk && watches_junk())
     junk_->prune(workspace.live, workspace.pruned, workspace.is_pruned);
-  }
-  for (const std::uint32_t op : workspace.live_ops)
-    if (!prune || workspace.is_pruned[op] == 0)
-      for (std::uint32_t k = reads_begin_[op]; k < reads_begin_[op + 1]; ++k) workspace.read[reads_[k]] = 1;
-  if (prune) {
-    for (const std::uint32_t op : workspace.live_ops) workspace.live[op] = 0;
-    for (const std::uint32_t op : workspace.pruned) workspace.is_pruned[op] = 0;
-  }
+  // A candidate is read when one of its readers can apply and is not pruned (usually one of the first).
+  for (std::uint32_t i = 0; i < candidates_.size(); ++i)
+    for (std::uint32_t k = candidate_readers_begin_[i]; k < candidate_readers_begin_[i + 1]; ++k) {
+      const std::uint32_t op = candidate_readers_[k];
+      if (workspace.live[op] != 0 && workspace.is_pruned[op] == 0) {
+        workspace.read[i] = 1;
+        break;
+      }
+    }
+  for (const std::uint32_t op : workspace.live_ops) workspace.live[op] = 0;
+  for (const std::uint32_t op : workspace.pruned) workspace.is_pruned[op] = 0;
   workspace.dead_end = false;
   for (const Condition& c : task_.goal)
     if (c.equal && workspace.reached[task_.atom_offset[c.var] + c.value] == 0) workspace.dead_end = true;

@@ -84,6 +84,7 @@ class IdleVariables {
   std::vector<std::uint32_t> outputs_;
   std::vector<std::uint32_t> users_begin_, users_;  // per atom: the units that need it
   std::vector<std::uint32_t> reads_begin_, reads_;  // per operator: the candidate variables it reads (indices)
+  std::vector<std::uint32_t> candidate_readers_begin_, candidate_readers_;  // per candidate: the operators reading it
   std::optional<JunkObjects> junk_;
   std::vector<std::uint32_t> unit_atoms_begin_, unit_atoms_;  // per unit: the atoms it needs
   std::vector<std::uint32_t> atom_var_;

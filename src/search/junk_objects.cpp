@@ -125,51 +125,45 @@ JunkObjects::JunkObjects(const CompiledTask& task, const std::vector<std::string
     if (goal_named[j] != 0 || ops_of[j].empty()) continue;
     Watched watched;
     for (std::uint32_t op : ops_of[j]) {
-      Move move;
-      move.op = op;
-      if (known[op] != 0) {
-        const auto inverse = count_by_key.find(key_of(changes[op], true));
-        // An inverse other than the operator itself (one changing nothing is its own).
-        move.reversible = inverse != count_by_key.end() && !changes[op].empty();
-        std::vector<std::string> side_objects;
-        for (const Change& c : changes[op])
-          if (!names(c.var, j)) {
-            move.side_effects = true;
-            side_objects.insert(side_objects.end(), var_objects[c.var].begin(), var_objects[c.var].end());
-          }
-        std::sort(side_objects.begin(), side_objects.end());
-        for (const Change& c : changes[op]) {
-          if (c.to == task.none_value[c.var] || !names(c.var, j)) continue;
-          const task::FactId f = fact_of(c.var, c.to);
-          if (f == CompiledTask::no_fact) continue;
-          for (const std::string& argument : t.atom(f).arguments)
-            if (std::binary_search(side_objects.begin(), side_objects.end(), argument)) move.binding = true;
-        }
+      watched.all.push_back(op);
+      // An inverse other than the operator itself (one changing nothing is its own).
+      if (known[op] == 0 || changes[op].empty() || count_by_key.count(key_of(changes[op], true)) == 0) {
+        watched.lasting.push_back(op);
+        continue;
       }
-      has_binding_moves_ = has_binding_moves_ || (move.reversible && move.binding);
-      watched.moves.push_back(move);
+      std::vector<std::string> side_objects;
+      for (const Change& c : changes[op])
+        if (!names(c.var, j))
+          side_objects.insert(side_objects.end(), var_objects[c.var].begin(), var_objects[c.var].end());
+      if (side_objects.empty()) continue;
+      watched.sided.push_back(op);
+      std::sort(side_objects.begin(), side_objects.end());
+      bool binding = false;
+      for (const Change& c : changes[op]) {
+        if (c.to == task.none_value[c.var] || !names(c.var, j)) continue;
+        const task::FactId f = fact_of(c.var, c.to);
+        if (f == CompiledTask::no_fact) continue;
+        for (const std::string& argument : t.atom(f).arguments)
+          binding = binding || std::binary_search(side_objects.begin(), side_objects.end(), argument);
+      }
+      if (binding) watched.binding.push_back(op);
     }
+    has_binding_moves_ = has_binding_moves_ || !watched.binding.empty();
     objects_.push_back(std::move(watched));
   }
 }
 
 void JunkObjects::prune(const std::vector<std::uint8_t>& live, std::vector<std::uint32_t>& pruned,
                         std::vector<std::uint8_t>& is_pruned) const {
+  auto any_live = [&](const std::vector<std::uint32_t>& ops) {
+    return std::any_of(ops.begin(), ops.end(), [&](std::uint32_t op) { return live[op] != 0; });
+  };
   for (const Watched& object : objects_) {
-    bool junk = true, side_effects = false;
-    for (const Move& move : object.moves) {
-      if (live[move.op] == 0) continue;
-      if (!move.reversible) {
-        junk = false;
-        break;
-      }
-      side_effects = side_effects || move.side_effects;
-    }
-    if (!junk) continue;
-    for (const Move& move : object.moves)
-      if ((!side_effects || move.binding) && is_pruned[move.op] == 0) {
-        is_pruned[move.op] = 1;
-        pruned.push_back(move.op);
+    if (any_live(object.lasting)) continue;
+    for (const std::uint32_t op : any_live(object.sided) ? object.binding : object.all)
+      if (is_pruned[op] == 0) {
+        is_pruned[op] = 1;
+        pruned.push_back(op);
       }
   }
 }

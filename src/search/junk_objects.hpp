@@ -34,14 +34,12 @@ class JunkObjects {
              std::vector<std::uint8_t>& is_pruned) const;
 
  private:
-  struct Move {
-    std::uint32_t op = 0;
-    bool reversible = false;    // another operator undoes exactly its changes
-    bool side_effects = false;  // it changes variables that do not name the object
-    bool binding = false;       // it attaches the object to an object of its side effects
-  };
+  // The operators naming an object, by what they do to it.
   struct Watched {
-    std::vector<Move> moves;  // the operators naming the object
+    std::vector<std::uint32_t> lasting;  // without an inverse: one that can apply makes the object no junk
+    std::vector<std::uint32_t> sided;    // with an inverse and side effects (on variables not naming it)
+    std::vector<std::uint32_t> binding;  // sided ones that attach it to an object of their side effects
+    std::vector<std::uint32_t> all;
   };
   std::vector<Watched> objects_;
   bool has_binding_moves_ = false;

@@ -587,6 +587,23 @@ bool ObjectSymmetry::unreachable(const Word* state, std::uint32_t var, std::uint
   return ((reachable_[var][task_.layout.get(state, var)] >> value) & 1U) == 0;
 }
 
+void ObjectSymmetry::new_dead_cache(Workspace& workspace) const {
+  workspace.stamp.resize(task_.operators.size(), 0);
+  workspace.dead.resize(task_.operators.size(), 0);
+  if (++workspace.call == 0) {
+    std::fill(workspace.stamp.begin(), workspace.stamp.end(), 0);
+    workspace.call = 1;
+  }
+}
+
+bool ObjectSymmetry::dead_cached(const Word* state, std::uint32_t op, Workspace& workspace) const {
+  if (workspace.stamp[op] != workspace.call) {
+    workspace.stamp[op] = workspace.call;
+    workspace.dead[op] = dead(state, op) ? 1 : 0;
+  }
+  return workspace.dead[op] != 0;
+}
+
 bool ObjectSymmetry::dead(const Word* state, std::uint32_t op) const {
   const CompiledOperator& o = task_.operators[op];
   if (!o.satisfiable) return true;
@@ -619,24 +636,11 @@ void ObjectSymmetry::canonicalise(Word* state, Workspace& workspace, std::vector
   const std::uint32_t words = task_.layout.words();
   std::vector<Word>& image = workspace.image;
   image.resize(words);
-  workspace.stamp.resize(task_.operators.size(), 0);
-  workspace.dead.resize(task_.operators.size(), 0);
   workspace.alive_hint.resize(pairs_.size(), 0);
   // Whether an operator is dead in `state`, computed once per state (a new call number after every swap).
-  auto next_call = [&] {
-    if (++workspace.call == 0) {
-      std::fill(workspace.stamp.begin(), workspace.stamp.end(), 0);
-      workspace.call = 1;
-    }
-  };
+  auto next_call = [&] { new_dead_cache(workspace); };
   next_call();
-  auto dead_here = [&](std::uint32_t op) {
-    if (workspace.stamp[op] != workspace.call) {
-      workspace.stamp[op] = workspace.call;
-      workspace.dead[op] = dead(state, op) ? 1 : 0;
-    }
-    return workspace.dead[op] != 0;
-  };
+  auto dead_here = [&](std::uint32_t op) { return dead_cached(state, op, workspace); };
   // Cliques are sorted, and pairs swapped while that makes the packed state smaller; the cap on rounds bounds
   // the cost. Only what the variables changed since last time can affect is tried again: every clique and pair
   // at first, or from a canonical parent those of the variables the step changed; then those of the
@@ -736,11 +740,12 @@ void ObjectSymmetry::drop_symmetric_operators(const Word* state, std::vector<std
   std::vector<Word>& image = workspace.image;
   image.resize(task_.layout.words());
   workspace.alive_hint.resize(pairs_.size(), 0);
+  new_dead_cache(workspace);  // pairs share breakers (cave diving's quantities: a thousand each)
   for (std::uint32_t p = 0; p < pairs_.size(); ++p) {
     const Pair& pair = pairs_[p];
     if (compare_image(state, pair, image) != 0 ||
         !breakers_dead(
-            state, pair, [&](std::uint32_t op) { return dead(state, op); }, workspace.alive_hint[p]))
+            state, pair, [&](std::uint32_t op) { return dead_cached(state, op, workspace); }, workspace.alive_hint[p]))
       continue;
     add_twins(std::min(pair.a, pair.b), std::max(pair.a, pair.b));
   }

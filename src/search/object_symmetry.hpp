@@ -137,6 +137,9 @@ class ObjectSymmetry {
   [[nodiscard]] int compare_image(const Word* state, const Pair& pair, std::vector<Word>& image) const;
   [[nodiscard]] bool unreachable(const Word* state, std::uint32_t var, std::uint32_t value) const;
   [[nodiscard]] bool dead(const Word* state, std::uint32_t op) const;
+  // dead() memoised in the workspace until the next new_dead_cache() (a new state, or the state changed).
+  void new_dead_cache(Workspace& workspace) const;
+  [[nodiscard]] bool dead_cached(const Word* state, std::uint32_t op, Workspace& workspace) const;
   // Whether every breaker of `pair` is dead in `state`; `op_dead` answers for one operator. `hint` is a
   // breaker index to try first, set to the one found alive.
   template <class Breakers, class OpDead>

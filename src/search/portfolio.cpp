@@ -70,7 +70,7 @@ Outcome run_auto(const EngineInput& in) {
                       [](const EngineInput& s) {
                         return run_with_options("bfs", s, {{"junk", true}});
                       },
-                      1.0});
+                      2.0});
   // BFWS stores states up to swaps of interchangeable objects when the task has any: where a resource is
   // spread over many identical objects (cave diving's air tanks), the orderings of which object plays which
   // role are what exhausts plain search.

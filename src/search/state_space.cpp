@@ -11,7 +11,10 @@ namespace artiplan::search {
 
 struct StateSpace::Impl {
   explicit Impl(const task::Task& task)
-      : compiled(task), generator(compiled), transition(compiled), registry(compiled.layout.words()),
+      : compiled(task),
+        generator(compiled),
+        transition(compiled),
+        registry(compiled.layout.words()),
         scratch(compiled.layout.words()) {}
   detail::CompiledTask compiled;
   detail::SuccessorGenerator generator;
@@ -50,8 +53,12 @@ std::vector<task::FactId> StateSpace::true_facts(StateId state) const {
   return facts;
 }
 
-bool StateSpace::is_goal(StateId state) const { return impl_->compiled.is_goal(impl_->registry.get(state)); }
+bool StateSpace::is_goal(StateId state) const {
+  return impl_->compiled.is_goal(impl_->registry.get(state));
+}
 
-std::size_t StateSpace::num_states() const { return impl_->registry.size(); }
+std::size_t StateSpace::num_states() const {
+  return impl_->registry.size();
+}
 
 }  // namespace artiplan::search

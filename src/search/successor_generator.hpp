@@ -21,8 +21,8 @@ class SuccessorGenerator {
  private:
   static constexpr std::uint32_t none = 0xFFFFFFFFU;
   struct Node {
-    std::uint32_t var = none;         // none: a leaf (only immediate operators)
-    std::uint32_t children = 0;       // into children_: domain_size[var] entries (none: no operator)
+    std::uint32_t var = none;    // none: a leaf (only immediate operators)
+    std::uint32_t children = 0;  // into children_: domain_size[var] entries (none: no operator)
     std::uint32_t dont_care = none;
     std::uint32_t ops_begin = 0, ops_end = 0;  // into ops_: operators with no precondition left
   };
