@@ -64,13 +64,19 @@ Outcome run_auto(const EngineInput& in) {
   if (agenda_joins) stages.push_back(registered_stage("agenda", 2.0));
   // Where interchangeable spares can be picked up and put down (cave diving's air tanks), breadth-first search
   // over states with the spent ones forgotten (junk_objects.hpp) is small enough to finish: relaxed heuristics
-  // cannot see that air runs out.
-  if (in.context.object_symmetry().has_carried_spares())
-    stages.push_back({"bfs-junk",
-                      [](const EngineInput& s) {
-                        return run_with_options("bfs", s, {{"junk", true}});
-                      },
-                      2.0});
+  // cannot see that air runs out. Whether a task has such spares is known once the symmetry analysis has run,
+  // which on large tasks takes a while: the stage asks on its first turn, after lama's, and ends at once without.
+  stages.push_back({"bfs-junk",
+                    [](const EngineInput& s) {
+                      if (!s.context.object_symmetry().has_carried_spares()) {
+                        Outcome skipped;
+                        skipped.complete = false;
+                        skipped.message = "no interchangeable spares to forget";
+                        return skipped;
+                      }
+                      return run_with_options("bfs", s, {{"junk", true}});
+                    },
+                    2.0});
   // BFWS stores states up to swaps of interchangeable objects when the task has any: where a resource is
   // spread over many identical objects (cave diving's air tanks), the orderings of which object plays which
   // role are what exhausts plain search.

@@ -12,10 +12,12 @@ Outcome run_bfs(const EngineInput& in) {
   // Breadth-first search reads nothing but applicable operators and the goal, so idle variables can go too.
   // Junk objects are looked for among interchangeable ones, so junk pruning implies symmetry.
   const bool junk = in.settings.flag("junk");
-  const ObjectSymmetry& symmetry = in.context.object_symmetry();
-  const bool prunes = junk && symmetry.watches_junk();
-  if (junk || in.settings.flag("symmetry"))
+  bool prunes = false;
+  if (junk || in.settings.flag("symmetry")) {  // the analysis costs time on large tasks: only when asked for
+    const ObjectSymmetry& symmetry = in.context.object_symmetry();
+    prunes = junk && symmetry.watches_junk();
     search.use_symmetry(&symmetry, prunes ? IdleVariables::Clearing::idle_and_junk : IdleVariables::Clearing::idle);
+  }
   std::vector<Word> initial(in.task.layout.words());
   Transition(in.task).initial_state(initial.data());
   Outcome outcome = search.run(initial.data());
