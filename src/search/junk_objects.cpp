@@ -20,19 +20,19 @@ bool changes_of(const CompiledTask& task, std::uint32_t op, std::vector<Change>&
   changes.clear();
   const CompiledOperator& o = task.operators[op];
   if (!o.satisfiable || !o.effects.empty() || !o.shifts.empty()) return false;
-  std::map<std::uint32_t, std::uint32_t> after;
-  for (const Assignment& a : task.atom_span(o.del))
-    if (task.none_value[a.var] < task.domain_size[a.var]) after.emplace(a.var, task.none_value[a.var]);
+  std::map<std::uint32_t, std::uint32_t> before, after;  // required values; values after the step
+  for (const Condition& c : task.span(o.precondition))
+    if (c.equal) before[c.var] = c.value;
+  for (const Assignment& a : task.atom_span(o.del)) {
+    const auto required = before.find(a.var);
+    const bool held = required == before.end() || required->second == a.value;  // else the delete does nothing
+    if (held && task.none_value[a.var] < task.domain_size[a.var]) after.emplace(a.var, task.none_value[a.var]);
+  }
   for (const Assignment& a : task.atom_span(o.add)) after[a.var] = a.value;
   for (const auto& [var, to] : after) {
-    std::uint32_t from = task.none_value[var];
-    bool required = false;
-    for (const Condition& c : task.span(o.precondition))
-      if (c.var == var && c.equal) {
-        from = c.value;
-        required = true;
-      }
-    if (!required && task.none_value[var] >= task.domain_size[var]) return false;
+    const auto required = before.find(var);
+    if (required == before.end() && task.none_value[var] >= task.domain_size[var]) return false;
+    const std::uint32_t from = required != before.end() ? required->second : task.none_value[var];
     if (from != to) changes.push_back({var, from, to});
   }
   return true;
