@@ -111,6 +111,10 @@ IdleVariables::IdleVariables(const CompiledTask& task) : task_(task) {
   atom_var_.resize(task.num_atoms);
   for (std::uint32_t v = 0; v < num_vars; ++v)
     for (std::uint32_t x = 0; x < task.domain_size[v]; ++x) atom_var_[task.atom_offset[v] + x] = v;
+  for (std::uint32_t u = 0; u < units_.size(); ++u) {
+    initial_missing_.push_back(units_[u].needs);
+    if (units_[u].needs == 0) unconditional_units_.push_back(u);
+  }
   // Per candidate, the operators reading it.
   std::vector<std::vector<std::uint32_t>> readers_of(candidates_.size());
   for (std::uint32_t op = 0; op < task.operators.size(); ++op)
@@ -170,8 +174,7 @@ bool IdleVariables::clear_idle(Word* state, Workspace& workspace, const Word* pa
 }
 
 void IdleVariables::compute_reads(const Word* state, Workspace& workspace, Clearing clearing) const {
-  workspace.missing.resize(units_.size());
-  for (std::size_t u = 0; u < units_.size(); ++u) workspace.missing[u] = units_[u].needs;
+  workspace.missing.assign(initial_missing_.begin(), initial_missing_.end());
   workspace.reached.assign(task_.num_atoms, 0);
   workspace.read.assign(candidates_.size(), 0);
   workspace.live_ops.clear();
@@ -188,8 +191,7 @@ void IdleVariables::compute_reads(const Word* state, Workspace& workspace, Clear
     for (std::uint32_t k = unit.outputs_begin; k < unit.outputs_end; ++k) reach(outputs_[k]);
     if (unit.whole_operator) workspace.live_ops.push_back(unit.op);
   };
-  for (std::uint32_t u = 0; u < units_.size(); ++u)
-    if (units_[u].needs == 0) fire(u);
+  for (const std::uint32_t u : unconditional_units_) fire(u);
   const auto num_vars = static_cast<std::uint32_t>(task_.domain_size.size());
   for (std::uint32_t v = 0; v < num_vars; ++v) reach(task_.atom_offset[v] + task_.layout.get(state, v));
   for (std::size_t head = 0; head < queue.size(); ++head) {

@@ -81,6 +81,8 @@ class IdleVariables {
   std::vector<std::uint32_t> candidates_;       // variables that may be idle
   std::vector<std::uint32_t> candidate_index_;  // per variable: its index in candidates_, or none
   std::vector<Unit> units_;
+  std::vector<std::uint32_t> initial_missing_;      // per unit: its needs (copied at the start of a fixpoint)
+  std::vector<std::uint32_t> unconditional_units_;  // units that need nothing
   std::vector<std::uint32_t> outputs_;
   std::vector<std::uint32_t> users_begin_, users_;  // per atom: the units that need it
   std::vector<std::uint32_t> reads_begin_, reads_;  // per operator: the candidate variables it reads (indices)
