@@ -36,7 +36,6 @@ IdleVariables::IdleVariables(const CompiledTask& task) : task_(task) {
   // Relaxed steps and what they reach; inequalities are taken as satisfiable.
   auto atom = [&](std::uint32_t var, std::uint32_t value) { return task.atom_offset[var] + value; };
   std::vector<std::vector<std::uint32_t>> users(task.num_atoms);
-  std::vector<std::uint32_t> needed;
   auto add_unit = [&](std::uint32_t op, bool whole, std::vector<std::uint32_t> atoms_needed,
                       const std::vector<std::uint32_t>& reached) {
     std::sort(atoms_needed.begin(), atoms_needed.end());
@@ -44,13 +43,14 @@ IdleVariables::IdleVariables(const CompiledTask& task) : task_(task) {
     Unit unit;
     unit.op = op;
     unit.whole_operator = whole;
-    unit.needs = static_cast<std::uint32_t>(atoms_needed.size());
     unit.outputs_begin = static_cast<std::uint32_t>(outputs_.size());
     outputs_.insert(outputs_.end(), reached.begin(), reached.end());
     unit.outputs_end = static_cast<std::uint32_t>(outputs_.size());
     for (const std::uint32_t a : atoms_needed) users[a].push_back(static_cast<std::uint32_t>(units_.size()));
     unit_atoms_.insert(unit_atoms_.end(), atoms_needed.begin(), atoms_needed.end());
     unit_atoms_begin_.push_back(static_cast<std::uint32_t>(unit_atoms_.size()));
+    initial_missing_.push_back(static_cast<std::uint32_t>(atoms_needed.size()));
+    if (atoms_needed.empty()) unconditional_units_.push_back(static_cast<std::uint32_t>(units_.size()));
     units_.push_back(unit);
   };
   unit_atoms_begin_.push_back(0);
@@ -60,7 +60,7 @@ IdleVariables::IdleVariables(const CompiledTask& task) : task_(task) {
       if (may_freeze[c.var] != 0 && (readers[c.var].empty() || readers[c.var].back() != units_.size()))
         readers[c.var].push_back(static_cast<std::uint32_t>(units_.size()));
   };
-  reads_begin_.push_back(0);
+  std::vector<std::vector<std::uint32_t>> readers_of(candidates_.size());  // per candidate: the operators reading it
   for (std::uint32_t op = 0; op < task.operators.size(); ++op) {
     const CompiledOperator& o = task.operators[op];
     std::vector<std::uint32_t> pre, reached, read;
@@ -84,8 +84,7 @@ IdleVariables::IdleVariables(const CompiledTask& task) : task_(task) {
       for (const Condition& c : task.span(task.effects[e].condition)) note_read(c.var);
     std::sort(read.begin(), read.end());
     read.erase(std::unique(read.begin(), read.end()), read.end());
-    reads_.insert(reads_.end(), read.begin(), read.end());
-    reads_begin_.push_back(static_cast<std::uint32_t>(reads_.size()));
+    for (const std::uint32_t candidate : read) readers_of[candidate].push_back(op);
     if (!o.satisfiable) continue;
     note_readers(task.span(o.precondition));
     add_unit(op, true, pre, reached);
@@ -111,14 +110,6 @@ IdleVariables::IdleVariables(const CompiledTask& task) : task_(task) {
   atom_var_.resize(task.num_atoms);
   for (std::uint32_t v = 0; v < num_vars; ++v)
     for (std::uint32_t x = 0; x < task.domain_size[v]; ++x) atom_var_[task.atom_offset[v] + x] = v;
-  for (std::uint32_t u = 0; u < units_.size(); ++u) {
-    initial_missing_.push_back(units_[u].needs);
-    if (units_[u].needs == 0) unconditional_units_.push_back(u);
-  }
-  // Per candidate, the operators reading it.
-  std::vector<std::vector<std::uint32_t>> readers_of(candidates_.size());
-  for (std::uint32_t op = 0; op < task.operators.size(); ++op)
-    for (std::uint32_t k = reads_begin_[op]; k < reads_begin_[op + 1]; ++k) readers_of[reads_[k]].push_back(op);
   candidate_readers_begin_.push_back(0);
   for (const std::vector<std::uint32_t>& ops : readers_of) {
     candidate_readers_.insert(candidate_readers_.end(), ops.begin(), ops.end());
@@ -131,9 +122,10 @@ IdleVariables::IdleVariables(const CompiledTask& task) : task_(task) {
   }
 }
 
-void IdleVariables::set_interchangeable(const std::vector<std::string>& objects) {
+void IdleVariables::set_interchangeable(const std::vector<std::string>& objects,
+                                        const std::vector<std::vector<std::uint32_t>>& operators_naming) {
   if (objects.empty()) return;
-  if (!candidates_.empty()) junk_.emplace(task_, objects);
+  if (!candidates_.empty()) junk_.emplace(task_, objects, operators_naming);
   const std::set<std::string> named(objects.begin(), objects.end());
   std::vector<std::uint32_t> kept_vars, kept_begin{0}, kept_readers;
   for (std::uint32_t i = 0; i < frozen_.size(); ++i) {

@@ -37,9 +37,11 @@ class IdleVariables {
   /// How much clear_idle() removes: the idle variables, or also what junk objects' pruned operators read.
   enum class Clearing : std::uint8_t { off, idle, idle_and_junk };
 
-  /// Names the objects that object symmetry interchanges: they are the candidates for junk (junk_objects.hpp),
-  /// and variables naming them are never frozen (their values decide which of them a symmetry can sort).
-  void set_interchangeable(const std::vector<std::string>& objects);
+  /// Names the objects that object symmetry interchanges, with the operators naming each (by an argument or a
+  /// fact), increasing: they are the candidates for junk (junk_objects.hpp), and variables naming them are never
+  /// frozen (their values decide which of them a symmetry can sort).
+  void set_interchangeable(const std::vector<std::string>& objects,
+                           const std::vector<std::vector<std::uint32_t>>& operators_naming);
   /// Whether junk pruning can remove anything.
   [[nodiscard]] bool watches_junk() const { return junk_.has_value() && !junk_->empty(); }
   /// Whether some object can be junk with a binding move (a spare that a step can pick up and put down).
@@ -69,10 +71,9 @@ class IdleVariables {
   // An operator, or one of its conditional effects (its precondition and the effect's condition), as a
   // relaxed step: it fires once every atom it needs is reached.
   struct Unit {
-    std::uint32_t needs = 0;                           // distinct atoms required
     std::uint32_t outputs_begin = 0, outputs_end = 0;  // into outputs_: atoms reached when it fires
     std::uint32_t op = 0;
-    bool whole_operator = false;  // the operator itself (then it reads its reads_)
+    bool whole_operator = false;  // the operator itself (then it can apply when it fires)
   };
   // Fills workspace.read for `state`: a fixpoint of relaxed reachability.
   void compute_reads(const Word* state, Workspace& workspace, Clearing clearing) const;
@@ -81,11 +82,11 @@ class IdleVariables {
   std::vector<std::uint32_t> candidates_;       // variables that may be idle
   std::vector<std::uint32_t> candidate_index_;  // per variable: its index in candidates_, or none
   std::vector<Unit> units_;
-  std::vector<std::uint32_t> initial_missing_;      // per unit: its needs (copied at the start of a fixpoint)
+  std::vector<std::uint32_t>
+      initial_missing_;  // per unit: the distinct atoms it needs, counted (copied at the start of a fixpoint)
   std::vector<std::uint32_t> unconditional_units_;  // units that need nothing
   std::vector<std::uint32_t> outputs_;
-  std::vector<std::uint32_t> users_begin_, users_;  // per atom: the units that need it
-  std::vector<std::uint32_t> reads_begin_, reads_;  // per operator: the candidate variables it reads (indices)
+  std::vector<std::uint32_t> users_begin_, users_;                          // per atom: the units that need it
   std::vector<std::uint32_t> candidate_readers_begin_, candidate_readers_;  // per candidate: the operators reading it
   std::optional<JunkObjects> junk_;
   std::vector<std::uint32_t> unit_atoms_begin_, unit_atoms_;  // per unit: the atoms it needs

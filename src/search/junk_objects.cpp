@@ -50,12 +50,13 @@ std::vector<std::uint32_t> key_of(const std::vector<Change>& changes, bool inver
 
 }  // namespace
 
-JunkObjects::JunkObjects(const CompiledTask& task, const std::vector<std::string>& objects) {
+JunkObjects::JunkObjects(const CompiledTask& task, const std::vector<std::string>& objects,
+                         const std::vector<std::vector<std::uint32_t>>& operators_naming) {
   const task::Task& t = task.task;
   if (t.has_axioms() || objects.empty()) return;
   std::unordered_map<std::string, std::uint32_t> index;
-  for (const std::string& name : objects) index.emplace(name, static_cast<std::uint32_t>(index.size()));
-  const auto num_watched = static_cast<std::uint32_t>(index.size());
+  const auto num_watched = static_cast<std::uint32_t>(objects.size());
+  for (std::uint32_t j = 0; j < num_watched; ++j) index.emplace(objects[j], j);
   const auto num_vars = static_cast<std::uint32_t>(task.domain_size.size());
 
   // The watched objects each fact names; each variable's (any of its facts'); the goal's.
@@ -92,39 +93,11 @@ JunkObjects::JunkObjects(const CompiledTask& task, const std::vector<std::string
     if (known[op] != 0) ++count_by_key[key_of(changes[op], false)];
   }
 
-  // The operators naming each watched object: by an argument, or by a fact they read or write.
-  std::vector<std::vector<std::uint32_t>> ops_of(num_watched);
-  std::vector<std::uint32_t> seen(num_watched, ~0U);
   auto fact_of = [&](std::uint32_t var, std::uint32_t value) { return task.atom_fact[task.atom_offset[var] + value]; };
-  for (std::uint32_t op = 0; op < num_ops; ++op) {
-    auto note = [&](std::uint32_t j) {
-      if (seen[j] != op) {
-        seen[j] = op;
-        ops_of[j].push_back(op);
-      }
-    };
-    auto note_fact = [&](task::FactId f) {
-      if (f == CompiledTask::no_fact) return;
-      for (std::uint32_t j : fact_watched[f]) note(j);
-    };
-    for (const std::string& argument : t.op(op).arguments)
-      if (const auto it = index.find(argument); it != index.end()) note(it->second);
-    const CompiledOperator& o = task.operators[op];
-    for (const Condition& c : task.span(o.precondition)) note_fact(fact_of(c.var, c.value));
-    for (const Assignment& a : task.atom_span(o.add)) note_fact(fact_of(a.var, a.value));
-    for (const Assignment& a : task.atom_span(o.del)) note_fact(fact_of(a.var, a.value));
-    for (std::uint32_t e = o.effects.begin; e < o.effects.end; ++e) {
-      const CompiledEffect& effect = task.effects[e];
-      for (const Condition& c : task.span(effect.condition)) note_fact(fact_of(c.var, c.value));
-      for (const Assignment& a : task.atom_span(effect.add)) note_fact(fact_of(a.var, a.value));
-      for (const Assignment& a : task.atom_span(effect.del)) note_fact(fact_of(a.var, a.value));
-    }
-  }
-
   for (std::uint32_t j = 0; j < num_watched; ++j) {
-    if (goal_named[j] != 0 || ops_of[j].empty()) continue;
+    if (goal_named[j] != 0 || operators_naming[j].empty()) continue;
     Watched watched;
-    for (std::uint32_t op : ops_of[j]) {
+    for (std::uint32_t op : operators_naming[j]) {
       watched.all.push_back(op);
       // An inverse other than the operator itself (one changing nothing is its own).
       if (known[op] == 0 || changes[op].empty() || count_by_key.count(key_of(changes[op], true)) == 0) {

@@ -21,8 +21,10 @@ namespace artiplan::search::detail {
 
 class JunkObjects {
  public:
-  /// Watches the named objects of `task` (names it does not know are ignored).
-  JunkObjects(const CompiledTask& task, const std::vector<std::string>& objects);
+  /// Watches the named objects of `task`; operators_naming[i] are the operators naming objects[i] (by an
+  /// argument, or a fact they read or write), increasing.
+  JunkObjects(const CompiledTask& task, const std::vector<std::string>& objects,
+              const std::vector<std::vector<std::uint32_t>>& operators_naming);
 
   [[nodiscard]] bool empty() const { return objects_.empty(); }
   /// Whether some watched object has a binding move (one that pruning can remove while keeping its inverse).

@@ -363,8 +363,12 @@ ObjectSymmetry::ObjectSymmetry(const CompiledTask& task) : task_(task), idle_(ta
   std::set<std::uint32_t> interchangeable;
   for (const Clique& clique : cliques_) interchangeable.insert(clique.objects.begin(), clique.objects.end());
   std::vector<std::string> names;
-  for (const std::uint32_t object : interchangeable) names.push_back(objects_[object]);
-  idle_.set_interchangeable(names);
+  std::vector<std::vector<std::uint32_t>> operators_naming;
+  for (const std::uint32_t object : interchangeable) {
+    names.push_back(objects_[object]);
+    operators_naming.push_back(touched[object]);
+  }
+  idle_.set_interchangeable(names, operators_naming);
 }
 
 bool ObjectSymmetry::plain_exchange(const Pair& pair, const std::vector<std::vector<std::uint32_t>>& object_vars,

@@ -106,7 +106,14 @@ TEST(JunkObjects, AnEmptyFlaskPutDownIsForgottenAndOneStillCarriedIsKept) {
   detail::IdleVariables idle(w.compiled);
   const detail::ObjectSymmetry symmetry(w.compiled);
   ASSERT_TRUE(symmetry.has_carried_spares());  // the flasks out of the stack form a guarded clique
-  idle.set_interchangeable({"f1", "f2", "f3", "f4", "f5", "f6"});
+  // The flasks, with the operators naming them (in this domain every one names its flask as an argument).
+  const std::vector<std::string> flasks{"f1", "f2", "f3", "f4", "f5", "f6"};
+  std::vector<std::vector<std::uint32_t>> naming(flasks.size());
+  for (task::OperatorId op = 0; op < w.loaded.task.num_operators(); ++op)
+    for (const std::string& argument : w.loaded.task.op(op).arguments)
+      for (std::size_t i = 0; i < flasks.size(); ++i)
+        if (argument == flasks[i] && (naming[i].empty() || naming[i].back() != op)) naming[i].push_back(op);
+  idle.set_interchangeable(flasks, naming);
   ASSERT_TRUE(idle.has_carried_spares());
   detail::IdleVariables::Workspace workspace;
   std::vector<detail::Word> state = w.after(first_trip);
